@@ -10,6 +10,9 @@
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkCellData.h>
+#include <vtkXMLPolyDataWriter.h>
 #include <vtkUnstructuredGrid.h>
 #include <vtkXMLUnstructuredGridWriter.h>
 
@@ -65,6 +68,38 @@ void write_vtu(const std::string& path, const std::vector<double>& points,
     w->SetInputData(grid);
     w->SetDataModeToAppended();
     w->SetCompressorTypeToLZ4();  // fast; ParaView reads it
+    if (w->Write() != 1) throw RunError(path + ": cannot write VTK file");
+}
+
+void write_vtp(const std::string& path, const VtkPolygons& surface) {
+    vtkNew<vtkDoubleArray> coords;
+    coords->SetNumberOfComponents(3);
+    coords->SetNumberOfTuples(static_cast<vtkIdType>(surface.points.size() / 3));
+    std::copy(surface.points.begin(), surface.points.end(), coords->GetPointer(0));
+    vtkNew<vtkPoints> pts;
+    pts->SetData(coords);
+    vtkNew<vtkCellArray> polys;
+    for (const auto& poly : surface.polygons) {
+        polys->InsertNextCell(static_cast<vtkIdType>(poly.size()));
+        for (std::int32_t k : poly) polys->InsertCellPoint(k);
+    }
+    vtkNew<vtkPolyData> pd;
+    pd->SetPoints(pts);
+    pd->SetPolys(polys);
+    for (const auto& [name, values] : surface.cell_fields) {
+        if (values.size() != surface.polygons.size())
+            throw RunError(path + ": cell field " + name + " has the wrong length (bug)");
+        vtkNew<vtkIntArray> a;
+        a->SetName(name.c_str());
+        a->SetNumberOfTuples(static_cast<vtkIdType>(values.size()));
+        std::copy(values.begin(), values.end(), a->GetPointer(0));
+        pd->GetCellData()->AddArray(a);
+    }
+    vtkNew<vtkXMLPolyDataWriter> w;
+    w->SetFileName(path.c_str());
+    w->SetInputData(pd);
+    w->SetDataModeToAppended();
+    w->SetCompressorTypeToLZ4();
     if (w->Write() != 1) throw RunError(path + ": cannot write VTK file");
 }
 

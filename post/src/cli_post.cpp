@@ -1,9 +1,12 @@
 #include "surge/post/cli.hpp"
 
 #include "surge/core/errors.hpp"
+#include "surge/post/compare.hpp"
+#include "surge/post/energy.hpp"
 #include "surge/post/floating.hpp"
 #include "surge/post/gauges.hpp"
 #include "surge/post/paddle.hpp"
+#include "surge/post/vtk_export.hpp"
 
 #include <fstream>
 #include <iostream>
@@ -129,6 +132,123 @@ void add_floating(CLI::App& post) {
     });
 }
 
+void add_compare(CLI::App& post) {
+    struct Opt {
+        std::string sim, exp, sim_time, exp_time, sim_col, exp_col, output;
+        std::string align = "peak";
+    };
+    auto o = std::make_shared<Opt>();
+    auto* cmd = post.add_subcommand(
+        "compare",
+        "Compare a simulated record with a measured one: peak values and times, peak error "
+        "(absolute and % of the experimental peak), RMSE and correlation over the common time "
+        "after optional peak alignment. Any CSV with a header; units are the user's");
+    cmd->add_option("SIM", o->sim, "Simulated CSV (e.g. out/gauges/NAME.csv)")->required();
+    cmd->add_option("EXP", o->exp, "Experimental CSV")->required();
+    cmd->add_option("--sim-col", o->sim_col, "Value column of SIM (name, with or without its [unit]; default: the second)");
+    cmd->add_option("--exp-col", o->exp_col, "Value column of EXP (default: the second)");
+    cmd->add_option("--sim-time-col", o->sim_time, "Time column of SIM (default: the first)");
+    cmd->add_option("--exp-time-col", o->exp_time, "Time column of EXP (default: the first)");
+    cmd->add_option("--align", o->align, "peak: shift SIM in time so the maxima coincide (as the founding study); none: compare as recorded")
+        ->check(CLI::IsMember({"peak", "none"}));
+    cmd->add_option("-o,--output", o->output, "JSON report to write (the summary line always goes to standard output)");
+    cmd->callback([o] {
+        const auto sim = time_series(read_csv_table(o->sim), o->sim_time, o->sim_col);
+        const auto exp = time_series(read_csv_table(o->exp), o->exp_time, o->exp_col);
+        const Align align = o->align == "peak" ? Align::Peak : Align::None;
+        const auto r = compare_series(sim, exp, align);
+        if (!o->output.empty()) {
+            std::ofstream out(o->output);
+            if (!out) throw RunError(o->output + ": cannot write");
+            write_compare_json(out, sim, exp, align, r);
+        }
+        std::cout << compare_summary(r) << "\n";
+    });
+}
+
+void add_energy(CLI::App& post) {
+    struct Opt {
+        std::string casedir, output;
+    };
+    auto o = std::make_shared<Opt>();
+    auto* cmd = post.add_subcommand(
+        "energy",
+        "Kinetic, potential (datum z = 0) and elastic (equation of state) energy of the fluid, "
+        "and kinetic and potential energy of the floating bodies, per part file (CSV; J, or "
+        "J/m in 2-D)");
+    cmd->add_option("CASEDIR", o->casedir, "Case folder run by `surge run`")->required();
+    cmd->add_option("-o,--output", o->output, "CSV file to write (default: standard output)");
+    cmd->callback([o] {
+        const RunFolder run(o->casedir);
+        const auto rows = energy_series(run);
+        if (o->output.empty()) {
+            write_energy_csv(std::cout, rows, run.config().dim);
+            return;
+        }
+        std::ofstream out(o->output);
+        if (!out) throw RunError(o->output + ": cannot write");
+        write_energy_csv(out, rows, run.config().dim);
+        std::cerr << "surge post energy: " << rows.size() << " times written to " << o->output << "\n";
+    });
+}
+
+void add_vtk(CLI::App& post) {
+    struct Opt {
+        std::string casedir, vars, box, output;
+        VtkExportOptions req;
+        bool no_bodies = false;
+    };
+    auto o = std::make_shared<Opt>();
+    auto* cmd = post.add_subcommand(
+        "vtk",
+        "(Re)write VTK files for ParaView from the HDF5 part files: OUTDIR/part_NNNN.vtu and "
+        "parts.pvd with chosen particles and fields, and the floating bodies' surfaces at each "
+        "output as OUTDIR/bodies_NNNN.vtp and bodies.pvd");
+    cmd->add_option("CASEDIR", o->casedir, "Case folder run by `surge run`")->required();
+    cmd->add_option("--vars", o->vars,
+                    "Comma list of fields: vel, press, rho, vorticity, type, mk, id (default: all "
+                    "but vorticity)");
+    cmd->add_option("--only-type", o->req.filter.only_type,
+                    "Only fluid, bound (fixed and moving boundaries) or floating particles")
+        ->check(CLI::IsMember({"fluid", "bound", "floating"}));
+    cmd->add_option("--only-mk", o->req.filter.only_mk,
+                    "Only particles of this absolute mk (as in case_summary.json; repeat for several)");
+    cmd->add_option("--box", o->box, "Only particles inside xmin,ymin,zmin,xmax,ymax,zmax (m)");
+    cmd->add_option("-o,--output", o->output, "Output folder (default: CASEDIR/post/vtk)");
+    cmd->add_flag("--no-bodies", o->no_bodies, "Do not write the bodies' surfaces");
+    cmd->callback([o] {
+        VtkExportOptions req = o->req;
+        req.vars = split_commas(o->vars);
+        req.outdir = o->output;
+        req.bodies = !o->no_bodies;
+        if (!o->box.empty()) {
+            const auto cells = split_commas(o->box);
+            std::array<double, 6> b{};
+            if (cells.size() != 6)
+                throw InputError("--box", 0, "", "expected 6 numbers xmin,ymin,zmin,xmax,ymax,zmax, got '" + o->box + "'");
+            for (int k = 0; k < 6; ++k) {
+                std::size_t used = 0;
+                try {
+                    b[k] = std::stod(cells[k], &used);
+                } catch (const std::exception&) {
+                    used = 0;
+                }
+                if (used != cells[k].size())
+                    throw InputError("--box", 0, "", "'" + cells[k] + "' is not a number");
+            }
+            req.filter.box = b;
+        }
+        const RunFolder run(o->casedir);
+        const auto r = export_vtk(run, req);
+        std::size_t total = 0;
+        for (auto c : r.counts) total += c;
+        std::cerr << "surge post vtk: " << r.counts.size() << " part files, " << total
+                  << " particles in all" << (r.bodies_written ? ", bodies" : "") << " written to "
+                  << r.outdir.string() << " (open parts.pvd"
+                  << (r.bodies_written ? " and bodies.pvd" : "") << " in ParaView)\n";
+    });
+}
+
 }  // namespace
 
 void add_commands(CLI::App& app) {
@@ -137,6 +257,9 @@ void add_commands(CLI::App& app) {
     add_gauges(*post);
     add_paddle(*post);
     add_floating(*post);
+    add_compare(*post);
+    add_energy(*post);
+    add_vtk(*post);
 }
 
 }  // namespace surge::post

@@ -21,6 +21,15 @@ struct VtkField {
 void write_vtu(const std::string& path, const std::vector<double>& points,
                const std::vector<VtkField>& fields);
 
+// Polygons (e.g. a body's surface) as .vtp: points (3 doubles each), each polygon a list of
+// point indices, and one int32 cell-data value per polygon for each named field.
+struct VtkPolygons {
+    std::vector<double> points;
+    std::vector<std::vector<std::int32_t>> polygons;
+    std::vector<std::pair<std::string, std::vector<std::int32_t>>> cell_fields;
+};
+void write_vtp(const std::string& path, const VtkPolygons& surface);
+
 // A ParaView collection: (time, relative file name) pairs.
 void write_pvd(const std::string& path, const std::vector<std::pair<double, std::string>>& steps);
 

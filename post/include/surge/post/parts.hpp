@@ -24,6 +24,7 @@ struct Part : solver::Snapshot {
 class RunFolder {
 public:
     explicit RunFolder(const std::filesystem::path& casedir);
+    const std::filesystem::path& dir() const { return dir_; }
     const CaseModel& config() const { return config_; }        // no particles loaded
     const std::vector<std::filesystem::path>& part_files() const { return parts_; }
     Part read(std::size_t k) const;
