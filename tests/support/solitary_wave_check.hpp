@@ -30,7 +30,12 @@ struct GaugeSeries {
     std::vector<double> t, z;   // rows with a value only
 };
 
-inline GaugeSeries read_gauge_csv(const std::filesystem::path& p) {
+// Rows up to t_end only: the flat flumes' incident wave has passed x = 1.1 m (eta < 0.1 H)
+// by 1.70 s and its reflection from the end wall is back there at ~1.9 s, so records of
+// longer runs (e.g. to 3 s for the timing of issue 4) are cut at 1.74 s, the examples' TimeMax.
+inline constexpr double kIncidentWaveEnd = 1.74;
+
+inline GaugeSeries read_gauge_csv(const std::filesystem::path& p, double t_end = kIncidentWaveEnd) {
     GaugeSeries g;
     std::ifstream in(p);
     std::string line;
@@ -38,6 +43,7 @@ inline GaugeSeries read_gauge_csv(const std::filesystem::path& p) {
     while (std::getline(in, line)) {
         const auto comma = line.find(',');
         if (comma == std::string::npos || comma + 1 >= line.size()) continue;
+        if (std::stod(line.substr(0, comma)) > t_end * (1 + 1e-9)) break;
         g.t.push_back(std::stod(line.substr(0, comma)));
         g.z.push_back(std::stod(line.substr(comma + 1)));
     }

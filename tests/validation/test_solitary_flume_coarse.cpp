@@ -12,10 +12,12 @@
 // 4 % celerity, 10 % RMS. (Celerity depends on the crest height only as sqrt(h + H), so its
 // 2 % is already generous; doubled it still catches a wrong wave speed.)
 //
-// Label `validation`, not the default suite: the run is 28 000 steps of 13 400 particles
-// (3.8e8 particle-steps), 30 min of wall time at the 2.1e5 particle-steps/s we measured on the
-// shared 2-core machine (2026-12-13). Move it back to tests/post when the solver is ~15x faster.
-// Measured then: crest at x = 0.6 m 7.8 % below H, celerity 3.8 % low, profile RMS 7.2 % of H.
+// Label `validation`, not the default suite, because it fails: measured 2026-12-13, crest at
+// x = 0.6 m 7.8 % below H (tolerance 6 %), celerity 3.8 % low, profile RMS 7.2 % of H. At
+// H/dp = 10 the wave loses 6 % of its height in the first 0.2 m from the piston, which the
+// fine run (H/dp = 20) does not: the loss falls faster than first order in dp, and the
+// doubled tolerance does not hold (docs/waves.md). The run itself is 3.8e8 particle-steps,
+// 2-3 min on the 2-core machine.
 #include "solitary_wave_check.hpp"
 
 #include <gtest/gtest.h>
