@@ -1,0 +1,122 @@
+# The post-processing scripts of scripts/ (docs/plots.md), run as a person would on a small
+# real run: the coarse flat flume, 0.1 s simulated (six part files, in-run gauges).
+#
+# check_output.py runs each command, checks its exit code and output, and checks the image:
+# a PNG with the expected size and enough "ink" (pixels off the background colour). The
+# thresholds come from measurements of what an image without data shows:
+# - plots: empty matplotlib axes with labels and grid are 17-22 kB and 0.032 ink; the
+#   scripts' plots with curves are 43-84 kB and 0.06-0.073 ink. Required: 30 kB, 0.045.
+# - render, 600x300: the flume's 1.42 m span fills ~566 px (399 px/m), so the fluid
+#   (1.3 m x 0.05 m) covers ~10,400 px = 5.8 % of the image. Measured: the run's last part
+#   0.131; the same part without its fluid (walls only) 0.072; the caption and colour bar
+#   with three particles 0.058 (about 0.045 of it the labels). Required: 0.09, which a
+#   picture that lost the fluid fails.
+
+set(SURGE_SCRIPTS_PYTHON /usr/bin/python3 CACHE FILEPATH
+    "Python with Debian's python3-matplotlib and python3-numpy, for scripts/plot_*.py")
+set(scripts ${PROJECT_SOURCE_DIR}/scripts)
+set(check ${SURGE_SCRIPTS_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_output.py)
+set(run ${CMAKE_CURRENT_BINARY_DIR}/small_run)
+set(out ${CMAKE_CURRENT_BINARY_DIR}/out)
+file(MAKE_DIRECTORY ${out})
+
+# Fixture: gencase (replaces the folder), then the run.
+add_test(NAME scripts.small_run.gencase
+         COMMAND $<TARGET_FILE:surge> gencase ${PROJECT_SOURCE_DIR}/examples/flat_flume2d_coarse.xml
+                 ${run} --quiet)
+set_tests_properties(scripts.small_run.gencase PROPERTIES FIXTURES_SETUP scripts_case)
+add_test(NAME scripts.small_run.run
+         COMMAND $<TARGET_FILE:surge> run ${run} --tmax 0.1 --threads 2)
+set_tests_properties(scripts.small_run.run PROPERTIES
+  FIXTURES_REQUIRED scripts_case FIXTURES_SETUP scripts_run TIMEOUT 600)
+
+# plot_gauge.py: the in-run gauge against theory, written as PNG and PDF (-o without suffix).
+# The theory's constants for H = 0.025 m, h = 0.05 m, by hand (DESIGN.md §3):
+# k = sqrt(3H/(4h³)) = sqrt(150) = 12.247 1/m, c = sqrt(9.81·0.075) = 0.85776 m/s, and
+# sech²(kct) = 1/2 at kct = acosh(√2) = 0.88137, so t = 0.88137/10.5053 = 0.08390 s.
+add_test(NAME scripts.plot_gauge.theory
+         COMMAND ${check} --png ${out}/gauge_x0.6.png --file ${out}/gauge_x0.6.pdf
+                 --min-bytes 30000 --min-ink 0.045
+                 --stdout-has "SPH x0.6 z_surface: peak eta ="
+                 --stdout-has "k = 12.25 1/m, c = 0.8578 m/s, eta = H/2 at t = "
+                 --stdout-has "0.0839 s"
+                 -- ${SURGE_SCRIPTS_PYTHON} ${scripts}/plot_gauge.py ${run}/out/gauges/x0.6.csv
+                 --theory 0.025,0.05 --title "x = 0.6 m" -o ${out}/gauge_x0.6)
+set_tests_properties(scripts.plot_gauge.theory PROPERTIES FIXTURES_REQUIRED scripts_run)
+
+# A column the file lacks: exit code 2, one line naming the file, the column and the choices.
+add_test(NAME scripts.plot_gauge.missing_column
+         COMMAND ${check} --rc 2 --stderr-has "x0.6.csv: no column 'eta [m]'"
+                 --stderr-has "available: 'time [s]', 'z_surface [m]'"
+                 -- ${SURGE_SCRIPTS_PYTHON} ${scripts}/plot_gauge.py ${run}/out/gauges/x0.6.csv
+                 --sim-col "eta [m]" -o ${out}/never)
+set_tests_properties(scripts.plot_gauge.missing_column PROPERTIES FIXTURES_REQUIRED scripts_run)
+
+# plot_displacement.py: two boulders at two scales; several scales switch --scaled on.
+add_test(NAME scripts.plot_displacement.two_scales
+         COMMAND ${check} --png ${out}/displacement.png --min-bytes 30000 --min-ink 0.045
+                 --stdout-has "B111, scale 1: 3 points, displacement_over_S [m] 0.041 to 0.152"
+                 --stdout-has "B112, scale 20: 3 points, displacement_over_S [m] 0.057 to 0.215"
+                 -- ${SURGE_SCRIPTS_PYTHON} ${scripts}/plot_displacement.py
+                 ${CMAKE_CURRENT_SOURCE_DIR}/data/results.csv -o ${out}/displacement.png)
+
+# render_particles.sh: the last part file (t = 0.1 s) of the fixture's run.
+add_test(NAME scripts.render_particles.last
+         COMMAND ${check} --png ${out}/particles.png --size 600x300 --min-bytes 5000 --min-ink 0.09
+                 --stdout-has "rendered t = 0.100" --stdout-has "2-D x-z view"
+                 --stdout-has "running under pvbatch"
+                 -- ${scripts}/render_particles.sh ${run}/out/parts.pvd --size 600x300
+                 -o ${out}/particles.png)
+# The same through `surge post vtk` on a case with a floating body (examples/
+# floating_box2d_coarse.xml, 0.05 s): the re-written particle series and the body's .vtp
+# series, as ParaView shows them. The picture with the body has 0.322 ink, without it 0.320
+# (the box covers its own grey particles), so ink only checks that the particles are drawn
+# (0.09, as above); the script's line naming the body's six faces at the part's time checks
+# that the body file was read and drawn.
+set(bodyrun ${CMAKE_CURRENT_BINARY_DIR}/body_run)
+add_test(NAME scripts.body_run.gencase
+         COMMAND $<TARGET_FILE:surge> gencase ${PROJECT_SOURCE_DIR}/examples/floating_box2d_coarse.xml
+                 ${bodyrun} --quiet)
+add_test(NAME scripts.body_run.run
+         COMMAND $<TARGET_FILE:surge> run ${bodyrun} --tmax 0.05 --no-vtk --threads 2)
+add_test(NAME scripts.body_run.vtk COMMAND $<TARGET_FILE:surge> post vtk ${bodyrun})
+set_tests_properties(scripts.body_run.gencase PROPERTIES FIXTURES_SETUP scripts_body_case)
+set_tests_properties(scripts.body_run.run PROPERTIES FIXTURES_REQUIRED scripts_body_case
+  FIXTURES_SETUP scripts_body_run TIMEOUT 600)
+set_tests_properties(scripts.body_run.vtk PROPERTIES FIXTURES_REQUIRED scripts_body_run
+  FIXTURES_SETUP scripts_body_vtk)
+add_test(NAME scripts.render_particles.bodies
+         COMMAND ${check} --png ${out}/body.png --size 600x300 --min-bytes 5000 --min-ink 0.09
+                 --stdout-has "running under pvbatch" --stdout-has "rendered t = 0.050"
+                 --stdout-has "body surface: 6 faces from ${bodyrun}/post/vtk/bodies_0005.vtp at t = 0.050"
+                 -- ${scripts}/render_particles.sh ${bodyrun}/post/vtk/parts.pvd
+                 --bodies ${bodyrun}/post/vtk/bodies.pvd --size 600x300 -o ${out}/body.png)
+set_tests_properties(scripts.render_particles.bodies PROPERTIES FIXTURES_REQUIRED scripts_body_vtk
+  RESOURCE_LOCK xvfb)
+
+add_test(NAME scripts.render_particles.missing_field
+         COMMAND ${check} --rc 2 --stderr-has "no point array 'Speed'; available: 'Vel'"
+                 -- ${scripts}/render_particles.sh ${run}/out/parts.pvd --field Speed
+                 -o ${out}/never.png)
+set_tests_properties(scripts.render_particles.last scripts.render_particles.missing_field
+  PROPERTIES FIXTURES_REQUIRED scripts_run
+  RESOURCE_LOCK xvfb)  # xvfb-run -a can pick the same display when started at once
+
+# --help exits 0 and names every option, with its argument as the help lists it.
+function(add_help_test name command)
+  set(wanted)
+  foreach(option IN LISTS ARGN)
+    list(APPEND wanted "--stdout-has=${option}")
+  endforeach()
+  add_test(NAME scripts.${name}.help COMMAND ${check} ${wanted} -- ${command} --help)
+endfunction()
+add_help_test(plot_gauge "${SURGE_SCRIPTS_PYTHON};${scripts}/plot_gauge.py"
+  "--sim-col NAME" "--zero {first,none}" "--exp FILE.csv" "--exp-col NAME"
+  "--exp-time-col NAME" "--exp-units TIME,LENGTH" "--theory H,h" "--align {peak,none}"
+  "--title TITLE" "-o OUT, --output OUT")
+add_help_test(plot_displacement "${SURGE_SCRIPTS_PYTHON};${scripts}/plot_displacement.py"
+  "--scaled, --no-scaled" "--boulders B111,B112" "--exp FILE.csv" "--title TITLE"
+  "-o OUT, --output OUT")
+add_help_test(render_particles "${scripts}/render_particles.sh"
+  "--bodies FILE" "--time T" "--field NAME" "--size WxH" "-o OUT.png, --output OUT.png")
+set_tests_properties(scripts.render_particles.help PROPERTIES RESOURCE_LOCK xvfb)
