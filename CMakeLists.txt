@@ -34,6 +34,7 @@ add_subdirectory(core)
 add_subdirectory(gencase)
 add_subdirectory(solver)
 add_subdirectory(post)
+add_subdirectory(campaign)
 add_subdirectory(cli)
 add_subdirectory(bench)
 

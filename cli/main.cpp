@@ -2,6 +2,7 @@
 //   surge gencase CASE.xml OUTDIR   pre-processing (gencase/)
 //   surge run CASEDIR               the SPH solver (solver/)
 //   surge post ...                  post-processing (post/)
+#include "surge/campaign/cli.hpp"
 #include "surge/core/errors.hpp"
 #include "surge/gencase/cli.hpp"
 #include "surge/post/cli.hpp"
@@ -17,8 +18,10 @@ int main(int argc, char** argv) {
     app.set_version_flag("--version", std::string("surge ") + SURGE_VERSION);
     app.require_subcommand(1);
     surge::gencase::add_command(app);
+    surge::gencase::add_scale_command(app);
     surge::solver::add_command(app);
     surge::post::add_commands(app);
+    surge::campaign::add_command(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

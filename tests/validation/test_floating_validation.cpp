@@ -7,6 +7,9 @@
 //     same floating.csv byte for byte. Needs the piston_solitary wavemaker in the solver.
 //  5. 3-D narrow tank dam break (examples/dambreak_block3d_{tall,long}.xml): both runs finish
 //     and no body's lowest point goes below the floor (z = 0) by more than distancedp*dp.
+//     Run to 0.4 s: the surge reaches the block at 0.2 s and the block is pushed along the
+//     floor from then on (10 min per run with 2 threads; the examples' TimeMax 1.0 s lets the
+//     block come to rest but costs 2.5 times as much).
 #include "floating_run_check.hpp"
 
 #include "surge/post/floating.hpp"
@@ -73,10 +76,11 @@ TEST(FloatingValidation, BoulderOnSubmergedSlopeStaysPut) {
 TEST(FloatingValidation, BoulderB111CarriedShorewardBitIdenticalThreads) {
     test::TempDir dir;
     const fs::path one = dir.path() / "one";
-    const fs::path two = test::gencase_and_run(dir.path(), "flume2d_coarse.xml", "--threads 2");
+    // To 4 s: the wave reaches x = 2.0 m at ~2 s (the run to TimeMax 6 s costs 1.5 times more).
+    const fs::path two = test::gencase_and_run(dir.path(), "flume2d_coarse.xml", "--threads 2 --tmax 4");
     auto g = test::run_surge("gencase '" + test::example("flume2d_coarse.xml").string() + "' '" + one.string() + "'");
     ASSERT_EQ(g.exit_code, 0) << g.output;
-    auto r = test::run_surge("run '" + one.string() + "' --no-vtk --threads 1");
+    auto r = test::run_surge("run '" + one.string() + "' --no-vtk --threads 1 --tmax 4");
     ASSERT_EQ(r.exit_code, 0) << r.output;
     EXPECT_EQ(slurp(one / "out" / "floating.csv"), slurp(two / "out" / "floating.csv"));
     const auto s = post::summarize_floating(two);
@@ -95,9 +99,9 @@ TEST(FloatingValidation, DamBreakHitsTallAndLongBlocks) {
     for (const Run& run : {Run{"dambreak_block3d_tall.xml", {0.01, 0.01, 0.02}},
                            Run{"dambreak_block3d_long.xml", {0.02, 0.01, 0.01}}}) {
         test::TempDir dir;
-        const fs::path c = test::gencase_and_run(dir.path(), run.xml, "--threads 2");
+        const fs::path c = test::gencase_and_run(dir.path(), run.xml, "--threads 2 --tmax 0.4");
         const auto rs = rows(c);
-        ASSERT_GT(rs.size(), 50u) << run.xml;
+        ASSERT_GT(rs.size(), 40u) << run.xml;
         double lowest = 1e30;
         for (const auto& v : rs) {
             // lowest point of a box: cz - sum_k |R_zk| half_k

@@ -1,0 +1,6 @@
+#pragma once
+#include <CLI/CLI.hpp>
+namespace surge::campaign {
+// Registers `surge campaign STUDY.xml [--engine local|slurm] [--jobs N] [--dry-run] [-o DIR]`.
+void add_command(CLI::App& app);
+}  // namespace surge::campaign

@@ -1,0 +1,47 @@
+// A study file (docs/campaign.md): which base case, which boulders at which positions on the
+// slope, at which scales. Lengths and times are given at scale 1; the campaign scales them.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace surge::campaign {
+
+struct Boulder {
+    std::string name;
+    double length = 0, width = 0, height = 0;  // L (along the slope), W (across), H, m
+    double density = 0;                        // kg/m^3
+    double kfric = 0;                          // ODE Coulomb friction coefficient
+    double restitution = -1;                   // < 0: not given (the solver's default)
+    int line = 0;                              // in the study file, for messages
+};
+
+struct Study {
+    std::filesystem::path file;      // the study file, as given
+    std::string name;
+    std::filesystem::path basecase;  // absolute (relative in the file: to the study's folder)
+    // The breaking-point case's own base (<breaking basecase=.../>): `surge post breaking` is 2-D
+    // only, so a 3-D study takes X_b from the 2-D flume. Empty: the base case without bodies.
+    std::filesystem::path breaking_basecase;
+    int basecase_dim = 2;            // 2 or 3, from the base case's definition pointmin/pointmax
+    double toex = 0, toez = 0, gradient = 0;  // slope surface z = toez + gradient (x - toex)
+    bool has_ymid = false;
+    double ymid = 0;                 // flume's y mid-plane (3-D)
+    std::vector<Boulder> boulders;
+    bool use_offsets = false;        // positions: X_b + offset (else ratio x X_b)
+    std::vector<double> positions;   // the ratios, or the offsets in m at scale 1
+    std::vector<double> scales;
+    double breaking_tmax = -1, boulder_tmax = -1;  // s at scale 1; < 0: the case's TimeMax
+    int threads = 0;                 // threads per case; 0: not given
+    double dp = -1;                  // m at scale 1; < 0: the base case's own dp
+    std::vector<std::string> warnings;  // FILE:LINE: <element>: warning: ..., for the user
+};
+
+// Reads and checks a study file; InputError "FILE:LINE: <element>: message" on bad input.
+Study read_study(const std::filesystem::path& file);
+
+// Number formatting shared by folder names and messages: shortest round-trip-ish (%.10g).
+std::string format_number(double v);
+
+}  // namespace surge::campaign

@@ -1,0 +1,375 @@
+// One campaign case (docs/campaign.md "What a case does").
+#include "surge/campaign/case_runner.hpp"
+
+#include "surge/campaign/case_xml.hpp"
+#include "surge/campaign/subprocess.hpp"
+#include "surge/core/errors.hpp"
+
+#include <nlohmann/json.hpp>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdint>
+#include <ctime>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+namespace surge::campaign {
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+std::string utc_now() {
+    std::time_t t = std::time(nullptr);
+    std::tm tm{};
+    gmtime_r(&t, &tm);
+    char buf[32];
+    std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
+    return buf;
+}
+
+std::string read_text(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    if (!in) throw RunError(p.string() + ": cannot read");
+    std::ostringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+}
+
+void write_text(const fs::path& p, const std::string& text) {
+    const fs::path tmp = p.string() + ".tmp";
+    {
+        std::ofstream out(tmp, std::ios::binary);
+        if (!out || !(out << text) || !(out.flush())) throw RunError(p.string() + ": cannot write");
+    }
+    fs::rename(tmp, p);  // atomic: a reader never sees half a marker
+}
+
+json read_json(const fs::path& p) {
+    try {
+        return json::parse(read_text(p));
+    } catch (const json::exception& e) {
+        throw RunError(p.string() + ": not valid JSON (" + e.what() + ")");
+    }
+}
+
+double json_number(const json& j, const char* key, const fs::path& p) {
+    if (!j.is_object() || !j.contains(key) || !j[key].is_number())
+        throw RunError(p.string() + ": no number \"" + std::string(key) + "\"");
+    return j[key].get<double>();
+}
+
+// FNV-1a, 64 bit: stable across builds (std::hash is not promised to be).
+std::string fnv1a(const std::string& s) {
+    std::uint64_t h = 1469598103934665603ull;
+    for (unsigned char c : s) {
+        h ^= c;
+        h *= 1099511628211ull;
+    }
+    char buf[20];
+    std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+    return buf;
+}
+
+void xml_load_for_case(tinyxml2::XMLDocument& doc, const fs::path& file) {
+    if (!fs::exists(file)) throw RunError(file.string() + " is missing (made by the scale's breaking case)");
+    if (doc.LoadFile(file.c_str()) != tinyxml2::XML_SUCCESS)
+        throw InputError(file.string(), doc.ErrorLineNum(), "", std::string("not well-formed XML (") + (doc.ErrorStr() ? doc.ErrorStr() : "?") + ")");
+}
+
+fs::path case_dir(const fs::path& outdir, const CaseSpec& c) { return outdir / c.id; }
+fs::path base_xml(const fs::path& outdir, const CaseSpec& c) { return outdir / scale_folder(c.scale) / "base.xml"; }
+fs::path breaking_dir(const fs::path& outdir, const CaseSpec& c) { return outdir / scale_folder(c.scale) / "breaking"; }
+
+CaseSpec breaking_of(const CaseSpec& c) {
+    CaseSpec b = c;
+    b.kind = CaseSpec::Kind::Breaking;
+    b.boulder_index = b.position_index = -1;
+    b.id = scale_folder(c.scale) + "/breaking";
+    return b;
+}
+
+// The tool steps of a case, shared by run_case and describe_case.
+std::vector<std::string> gencase_args(const Study& s, const CaseSpec& c, const fs::path& dir) {
+    std::vector<std::string> a{"gencase", (dir / "case.xml").string(), (dir / "case").string()};
+    if (s.dp > 0) {
+        a.push_back("--dp");
+        a.push_back(format_number(s.dp * c.scale));
+    }
+    return a;
+}
+
+std::vector<std::string> run_args(const Study& s, const CaseSpec& c, const fs::path& dir, int threads) {
+    std::vector<std::string> a{"run", (dir / "case").string(), "--threads", std::to_string(threads), "--no-vtk"};
+    const double t = case_tmax(s, c);
+    if (t > 0) {
+        a.push_back("--tmax");
+        a.push_back(format_number(t));
+    }
+    return a;
+}
+
+std::vector<std::string> post_args(const CaseSpec& c, const fs::path& dir) {
+    if (c.kind == CaseSpec::Kind::Breaking)
+        return {"post", "breaking", (dir / "case").string(), "-o", (dir / "breaking.json").string()};
+    return {"post", "floating", (dir / "case").string(), "-o", (dir / "floating_summary.csv").string()};
+}
+
+std::vector<std::string> scale_args(const Study& s, const CaseSpec& c, const fs::path& outdir) {
+    return {"scale", s.basecase.string(), format_number(c.scale), "-o", base_xml(outdir, c).string()};
+}
+
+void step(const std::vector<std::string>& args) {
+    const fs::path exe = tool_exe();
+    std::cout << "campaign: $ " << command_line(exe, args) << std::endl;
+    const int rc = run_and_wait(exe, args);
+    if (rc != 0)
+        throw RunError("surge " + args[0] + (args[0] == "post" ? " " + args[1] : std::string()) +
+                       " exited with status " + std::to_string(rc));
+}
+
+// The run must have ended "finished" (an interrupted or blown-up run is no result).
+json finished_run(const fs::path& casedir) {
+    const fs::path p = casedir / "out" / "run_summary.json";
+    if (!fs::exists(p)) throw RunError(p.string() + " is missing (the run did not end)");
+    json j = read_json(p);
+    const std::string status = j.value("status", std::string());
+    if (status != "finished")
+        throw RunError(p.string() + ": status \"" + status + "\", not \"finished\" (" + j.value("message", std::string()) + ")");
+    return j;
+}
+
+double breaking_xb(const fs::path& dir) {
+    const fs::path p = dir / "breaking.json";
+    if (!fs::exists(p)) throw RunError(p.string() + " is missing");
+    const double xb = json_number(read_json(p), "xb", p);
+    if (!(xb > 0)) throw RunError(p.string() + ": xb = " + format_number(xb) + " m is not a breaking position");
+    return xb;
+}
+
+// The one body of floating_summary.csv (surge post floating): dx and mode.
+void floating_row(const fs::path& p, double& dx, std::string& mode) {
+    std::ifstream in(p);
+    if (!in) throw RunError(p.string() + ": cannot read");
+    std::string header, line, extra;
+    std::getline(in, header);
+    if (!std::getline(in, line) || line.empty()) throw RunError(p.string() + ": no body (expected one row)");
+    if (std::getline(in, extra) && !extra.empty()) throw RunError(p.string() + ": more than one body (expected one row)");
+    auto split = [](const std::string& s) {
+        std::vector<std::string> v;
+        std::stringstream ss(s);
+        std::string cell;
+        while (std::getline(ss, cell, ',')) v.push_back(cell);
+        return v;
+    };
+    const auto names = split(header), cells = split(line);
+    int idx = -1, imode = -1;
+    for (std::size_t k = 0; k < names.size(); ++k) {
+        if (names[k] == "dx[m]") idx = static_cast<int>(k);
+        if (names[k] == "mode") imode = static_cast<int>(k);
+    }
+    if (idx < 0 || imode < 0 || cells.size() != names.size())
+        throw RunError(p.string() + ": expected columns dx[m] and mode in every row");
+    try {
+        dx = std::stod(cells[idx]);
+    } catch (const std::exception&) {
+        throw RunError(p.string() + ": dx[m] \"" + cells[idx] + "\" is not a number");
+    }
+    mode = cells[imode];
+}
+
+double position_xb0(const Study& s, const CaseSpec& c, double xb) {
+    const double v = s.positions[c.position_index];
+    return s.use_offsets ? xb + v * c.scale : v * xb;
+}
+
+void run_breaking(const Study& s, const fs::path& outdir, const CaseSpec& c, int threads) {
+    const fs::path dir = case_dir(outdir, c), base = base_xml(outdir, c);
+    if (c.scale == 1) {
+        std::cout << "campaign: copy " << s.basecase.string() << " to " << base.string() << std::endl;
+        fs::copy_file(s.basecase, base, fs::copy_options::overwrite_existing);
+    } else {
+        step(scale_args(s, c, outdir));
+    }
+    fs::path breaking_base = base;  // the base case less its bodies, or <breaking basecase>
+    if (!s.breaking_basecase.empty()) {
+        breaking_base = outdir / scale_folder(c.scale) / "breaking_base.xml";
+        if (c.scale == 1) fs::copy_file(s.breaking_basecase, breaking_base, fs::copy_options::overwrite_existing);
+        else step({"scale", s.breaking_basecase.string(), format_number(c.scale), "-o", breaking_base.string()});
+    }
+    tinyxml2::XMLDocument doc;
+    xml_load_for_case(doc, breaking_base);
+    const auto removed = strip_floating_bodies(doc, breaking_base.string());
+    std::cout << "campaign: " << removed.size() << " floating bodies removed for the breaking-point case" << std::endl;
+    if (doc.SaveFile((dir / "case.xml").c_str()) != tinyxml2::XML_SUCCESS)
+        throw RunError((dir / "case.xml").string() + ": cannot write");
+    step(gencase_args(s, c, dir));
+    step(run_args(s, c, dir, threads));
+    finished_run(dir / "case");
+    step(post_args(c, dir));
+    std::cout << "campaign: X_b = " << format_number(breaking_xb(dir)) << " m" << std::endl;
+}
+
+void run_boulder(const Study& s, const fs::path& outdir, const CaseSpec& c, int threads) {
+    const fs::path dir = case_dir(outdir, c), base = base_xml(outdir, c);
+    std::string why;
+    if (!case_done(s, outdir, breaking_of(c), &why))
+        throw RunError("its breaking case " + breaking_of(c).id + " is not done (" + why + ")");
+    const double xb = breaking_xb(breaking_dir(outdir, c));
+    const double xb0 = position_xb0(s, c, xb);
+
+    tinyxml2::XMLDocument doc;
+    xml_load_for_case(doc, base);
+    const auto free_mk = strip_floating_bodies(doc, base.string());
+    Placement p;
+    p.boulder = s.boulders[c.boulder_index];
+    p.scale = c.scale;
+    p.xb0 = xb0;
+    p.toex = s.toex * c.scale;
+    p.toez = s.toez * c.scale;
+    p.gradient = s.gradient;
+    p.dim = s.basecase_dim;
+    p.ymid = s.ymid * c.scale;
+    p.dp = s.dp > 0 ? s.dp * c.scale : case_dp(doc, base.string());
+    const int mk = add_boulder(doc, base.string(), p, free_mk);
+    std::cout << "campaign: X_b = " << format_number(xb) << " m, X_B0 = " << format_number(xb0) << " m, boulder "
+              << p.boulder.name << " as mkbound " << mk << ", mass " << format_number(boulder_pose(p).mass)
+              << (p.dim == 2 ? " kg/m" : " kg") << std::endl;
+    if (doc.SaveFile((dir / "case.xml").c_str()) != tinyxml2::XML_SUCCESS)
+        throw RunError((dir / "case.xml").string() + ": cannot write");
+    step(gencase_args(s, c, dir));
+    step(run_args(s, c, dir, threads));
+    const json summary = finished_run(dir / "case");
+    step(post_args(c, dir));
+
+    double dx = 0;
+    std::string mode;
+    floating_row(dir / "floating_summary.csv", dx, mode);
+    // Shoreward positive: the slope rises towards the shore.
+    const double displacement = s.gradient > 0 ? dx : -dx;
+    json r;
+    r["boulder"] = p.boulder.name;
+    r["scale"] = c.scale;
+    r["xb0_over_xb"] = xb0 / xb;
+    r["xb0"] = xb0;
+    r["displacement"] = displacement;
+    r["displacement_over_S"] = displacement / c.scale;
+    r["mode"] = mode;
+    r["wall_time"] = summary.value("wall_seconds", 0.0);
+    write_text(dir / "result.json", r.dump(2) + "\n");
+    std::cout << "campaign: displacement " << format_number(displacement) << " m (" << mode << ")" << std::endl;
+}
+
+}  // namespace
+
+double case_tmax(const Study& s, const CaseSpec& c) {
+    const double t1 = c.kind == CaseSpec::Kind::Breaking ? s.breaking_tmax : s.boulder_tmax;
+    return t1 > 0 ? t1 * std::sqrt(c.scale) : -1;
+}
+
+std::string case_fingerprint(const Study& s, const CaseSpec& c) {
+    std::ostringstream f;
+    f.precision(17);
+    f << "base " << read_text(s.basecase) << "\nbreaking base "
+      << (s.breaking_basecase.empty() ? std::string() : read_text(s.breaking_basecase)) << "\nscale " << c.scale << " dp " << s.dp << " tmax " << case_tmax(s, c);
+    if (c.kind == CaseSpec::Kind::Boulder) {
+        const Boulder& b = s.boulders[c.boulder_index];
+        f << "\nbreaking " << case_fingerprint(s, breaking_of(c)) << "\nboulder " << b.name << " " << b.length << " "
+          << b.width << " " << b.height << " " << b.density << " " << b.kfric << " " << b.restitution << "\nposition "
+          << (s.use_offsets ? "offset " : "ratio ") << s.positions[c.position_index] << "\nslope " << s.toex << " "
+          << s.toez << " " << s.gradient << " ymid " << s.ymid << " dim " << s.basecase_dim;
+    }
+    return fnv1a(f.str());
+}
+
+bool case_done(const Study& s, const fs::path& outdir, const CaseSpec& c, std::string* why) {
+    const fs::path dir = case_dir(outdir, c);
+    auto no = [&](const std::string& w) {
+        if (why) *why = w;
+        return false;
+    };
+    if (!fs::exists(dir / kDone)) return no("no DONE marker");
+    try {
+        const json done = read_json(dir / kDone);
+        if (done.value("fingerprint", std::string()) != case_fingerprint(s, c))
+            return no("DONE was written for other inputs (the study or base case changed)");
+        finished_run(dir / "case");
+        if (c.kind == CaseSpec::Kind::Breaking) {
+            breaking_xb(dir);
+        } else {
+            if (!fs::exists(dir / "floating_summary.csv")) return no("floating_summary.csv is missing");
+            read_result(dir / "result.json");
+        }
+    } catch (const std::exception& e) {
+        return no(e.what());
+    }
+    return true;
+}
+
+int run_case(const Study& s, const fs::path& outdir, const CaseSpec& c, int threads) {
+    const fs::path dir = case_dir(outdir, c);
+    fs::create_directories(dir);
+    std::error_code ec;
+    fs::remove(dir / kDone, ec);
+    fs::remove(dir / kFailed, ec);
+    char host[256] = "?";
+    gethostname(host, sizeof host - 1);
+    write_text(dir / kRunning, json{{"host", host}, {"pid", static_cast<long>(getpid())}, {"started_utc", utc_now()}}.dump() + "\n");
+    std::cout << "campaign: case " << c.id << " of study " << s.name << " (" << s.file.string() << "), "
+              << threads << " threads, started " << utc_now() << std::endl;
+    try {
+        if (c.kind == CaseSpec::Kind::Breaking) run_breaking(s, outdir, c, threads);
+        else run_boulder(s, outdir, c, threads);
+        // Last: DONE says everything above finished and checked out.
+        write_text(dir / kDone, json{{"fingerprint", case_fingerprint(s, c)}, {"finished_utc", utc_now()}}.dump() + "\n");
+        fs::remove(dir / kRunning, ec);
+        std::cout << "campaign: case " << c.id << " done " << utc_now() << std::endl;
+        return 0;
+    } catch (const std::exception& e) {
+        write_text(dir / kFailed, std::string(e.what()) + "\n");
+        fs::remove(dir / kRunning, ec);
+        std::cout << "campaign: case " << c.id << " failed: " << e.what() << std::endl;
+        return 1;
+    }
+}
+
+std::vector<std::string> describe_case(const Study& s, const fs::path& outdir, const CaseSpec& c, int threads) {
+    const fs::path dir = case_dir(outdir, c);
+    const fs::path exe = tool_exe();
+    std::vector<std::string> out;
+    if (c.kind == CaseSpec::Kind::Breaking) {
+        out.push_back(c.scale == 1 ? "cp " + shell_quote(s.basecase.string()) + " " + shell_quote(base_xml(outdir, c).string())
+                                   : command_line(exe, scale_args(s, c, outdir)));
+        out.push_back("(" + (dir / "case.xml").string() + ": base.xml without its floating bodies)");
+    } else {
+        const Boulder& b = s.boulders[c.boulder_index];
+        const double v = s.positions[c.position_index];
+        out.push_back("(" + (dir / "case.xml").string() + ": base.xml with " + b.name + " at X_B0 = " +
+                      (s.use_offsets ? "X_b + " + format_number(v * c.scale) + " m" : format_number(v) + " X_b") +
+                      ", X_b from " + (breaking_dir(outdir, c) / "breaking.json").string() + ")");
+    }
+    out.push_back(command_line(exe, gencase_args(s, c, dir)));
+    out.push_back(command_line(exe, run_args(s, c, dir, threads)));
+    out.push_back(command_line(exe, post_args(c, dir)));
+    return out;
+}
+
+BoulderResult read_result(const fs::path& p) {
+    const json j = read_json(p);
+    BoulderResult r;
+    if (!j.contains("boulder") || !j["boulder"].is_string() || !j.contains("mode") || !j["mode"].is_string())
+        throw RunError(p.string() + ": no boulder or mode");
+    r.boulder = j["boulder"].get<std::string>();
+    r.mode = j["mode"].get<std::string>();
+    r.scale = json_number(j, "scale", p);
+    r.xb0_over_xb = json_number(j, "xb0_over_xb", p);
+    r.xb0 = json_number(j, "xb0", p);
+    r.displacement = json_number(j, "displacement", p);
+    r.displacement_over_s = json_number(j, "displacement_over_S", p);
+    r.wall_time = json_number(j, "wall_time", p);
+    return r;
+}
+
+}  // namespace surge::campaign

@@ -1,0 +1,99 @@
+// --engine local: a pool of `surge campaign STUDY --case ID` processes on this machine.
+// Breaking cases first; a scale's boulder cases once its breaking case is done (they read
+// its breaking.json); a failed breaking case fails its boulder cases without running them.
+#include "surge/campaign/case_runner.hpp"
+#include "surge/campaign/engine.hpp"
+#include "surge/campaign/subprocess.hpp"
+#include "surge/core/errors.hpp"
+
+#include <sys/wait.h>
+
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <sstream>
+
+namespace surge::campaign {
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string first_line(const fs::path& p) {
+    std::ifstream in(p);
+    std::string line;
+    std::getline(in, line);
+    return line;
+}
+
+// Index of the breaking case of c's scale.
+std::size_t breaking_index(const StatusBoard& board, const CaseSpec& c) {
+    for (std::size_t i = 0; i < board.cases().size(); ++i) {
+        const CaseSpec& o = board.cases()[i].spec;
+        if (o.kind == CaseSpec::Kind::Breaking && o.scale_index == c.scale_index) return i;
+    }
+    throw RunError("campaign: no breaking case for " + c.id);
+}
+
+}  // namespace
+
+void run_local(const Study& s, const CampaignOptions& o, StatusBoard& board) {
+    const int jobs = std::max(1, o.jobs);
+    const int threads = local_threads(s, jobs);
+    std::cout << "campaign: local engine, " << jobs << " case(s) at once, " << threads << " thread(s) each ("
+              << available_cores() << " cores)" << std::endl;
+    const fs::path self = self_exe();
+    std::map<pid_t, std::size_t> running;
+    auto& cases = board.cases();
+    for (;;) {
+        // Start what is ready, in plan order (breaking cases come first).
+        for (std::size_t i = 0; i < cases.size() && static_cast<int>(running.size()) < jobs; ++i) {
+            if (cases[i].state != CaseState::Pending) continue;
+            const CaseSpec& c = cases[i].spec;
+            if (c.kind == CaseSpec::Kind::Boulder) {
+                const std::size_t b = breaking_index(board, c);
+                const CaseState bs = cases[b].state;
+                if (bs == CaseState::Failed) {
+                    board.set(i, CaseState::Failed, "not run: its breaking case " + cases[b].spec.id + " failed");
+                    continue;
+                }
+                if (bs != CaseState::Done && bs != CaseState::Skipped) continue;
+            }
+            const fs::path dir = o.outdir / c.id;
+            fs::create_directories(dir);
+            std::error_code ec;
+            for (const char* stale : {kLog, kRunning, kFailed}) fs::remove(dir / stale, ec);
+            const std::vector<std::string> args{"campaign", o.study_file.string(), "--case", c.id, "-o",
+                                                o.outdir.string(), "--threads", std::to_string(threads)};
+            running[spawn_logged(self, args, board.log_of(i))] = i;
+            board.set(i, CaseState::Running);
+        }
+        if (running.empty()) break;
+        int st = 0;
+        const pid_t pid = waitpid(-1, &st, 0);
+        if (pid < 0) {
+            if (errno == EINTR) continue;
+            throw RunError(std::string("campaign: waitpid failed: ") + std::strerror(errno));
+        }
+        const auto it = running.find(pid);
+        if (it == running.end()) continue;  // not one of ours (the plot, say)
+        const std::size_t i = it->second;
+        running.erase(it);
+        std::string why;
+        if (exit_status(st) == 0 && case_done(s, o.outdir, cases[i].spec, &why)) {
+            board.set(i, CaseState::Done);
+        } else {
+            std::string note = first_line(o.outdir / cases[i].spec.id / kFailed);
+            if (note.empty())
+                note = exit_status(st) == 0 ? "ended without a valid result: " + why
+                                            : "exited with status " + std::to_string(exit_status(st));
+            board.set(i, CaseState::Failed, note);
+        }
+    }
+    // Whatever is still pending could never start (its breaking case failed).
+    for (std::size_t i = 0; i < cases.size(); ++i)
+        if (cases[i].state == CaseState::Pending) board.set(i, CaseState::Failed, "not run");
+}
+
+}  // namespace surge::campaign

@@ -1,0 +1,572 @@
+// Froude similarity of a DualSPHysics case XML (surge/gencase/scale.hpp).
+//
+// The case format is described by a tree of element rules (case_rules() below): for each
+// element gencase reads, the physical dimension of each numeric attribute and the rules of
+// its children. The scaler walks the document along that tree and rewrites only the
+// numbers whose factor is not 1, so every comment, element order and unscaled number stays
+// as written. A number it cannot place (an element or attribute outside the tree that
+// carries one) is an error: copied unscaled, it could silently break the similarity.
+// Text and flags outside the tree are copied. `_`-prefixed elements are switched off
+// (gencase ignores them) and are copied as they are, with a note.
+#include "surge/gencase/scale.hpp"
+
+#include "surge/core/errors.hpp"
+
+#include <tinyxml2.h>
+
+#include <unistd.h>
+
+#include <charconv>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+namespace surge::gencase {
+namespace {
+namespace fs = std::filesystem;
+using tinyxml2::XMLElement;
+
+// What a number is. Accel (gravity, mvrectace@ace) and None keep their value under
+// Froude scaling; Text is never a number (names, keywords, flags).
+enum class Dim { Text, None, Accel, Length, Time, Velocity, AngVel, Freq, Mass, Inertia, Pressure, Path, Domain };
+
+struct Attr {
+    const char* name;
+    Dim dim;
+};
+
+enum class Special {
+    None,
+    AutoGated,  // value scales only when auto="false" (hswl, speedsystem, ...; auto defaults to true)
+    Parameter,  // execution/parameters/parameter: the dimension of value depends on key
+    StlScale,   // drawfilestl: drawscale x S (added when absent)
+};
+
+struct Rule {
+    std::string name;  // element name; "prefix*" matches the prefix followed by digits
+    std::vector<Attr> attrs;
+    std::vector<Rule> kids;
+    Special special = Special::None;
+    bool text = false;  // its text is a keyword list (boxfill, modefill, setshapemode)
+};
+
+std::vector<Attr> xyz(Dim d) { return {{"x", d}, {"y", d}, {"z", d}}; }
+Rule value(const char* name, Dim d) { return {name, {{"value", d}}, {}}; }
+Rule vec(const char* name, Dim d) { return {name, xyz(d), {}}; }
+Rule gated(const char* name, Dim d) { return {name, {{"value", d}, {"auto", Dim::Text}}, {}, Special::AutoGated}; }
+
+// Segment attributes shared by every motion (id, next: integers; duration: a time).
+std::vector<Attr> segment_attrs() {
+    return {{"id", Dim::None}, {"next", Dim::None}, {"duration", Dim::Time}, {"anglesunits", Dim::Text}};
+}
+
+// Timing children of gauges (default, swl, velocity).
+std::vector<Rule> gauge_timing(std::vector<Rule> more) {
+    more.push_back(value("computedt", Dim::Time));
+    more.push_back({"computetime", {{"start", Dim::Time}, {"end", Dim::Time}}, {}});
+    more.push_back(value("outputdt", Dim::Time));
+    more.push_back({"outputtime", {{"start", Dim::Time}, {"end", Dim::Time}}, {}});
+    more.push_back(value("output", Dim::Text));
+    more.push_back(value("savevtkpart", Dim::Text));
+    return more;
+}
+
+Rule material_rule(const char* name, std::vector<Attr> extra) {
+    std::vector<Attr> a = {{"Kfric", Dim::None},           {"Sfric", Dim::None},
+                           {"Restitution_Coefficient", Dim::None}, {"Young_Modulus", Dim::Pressure},
+                           {"PoissonRatio", Dim::None}};
+    a.insert(a.end(), extra.begin(), extra.end());
+    return {name, a,
+            {value("Kfric", Dim::None), value("Sfric", Dim::None), value("Restitution_Coefficient", Dim::None),
+             value("Young_Modulus", Dim::Pressure), value("PoissonRatio", Dim::None)}};
+}
+
+std::vector<Rule> mainlist_rules() {
+    const Rule point = vec("point", Dim::Length);
+    return {
+        {"setshapemode", {}, {}, Special::None, true},
+        {"setdrawmode", {{"mode", Dim::Text}}, {}},
+        {"setmkfluid", {{"mk", Dim::None}}, {}},
+        {"setmkbound", {{"mk", Dim::None}}, {}},
+        {"setmkvoid", {}, {}},
+        {"drawbox", {}, {{"boxfill", {}, {}, Special::None, true}, point, vec("size", Dim::Length),
+                         vec("endpoint", Dim::Length), {"layers", {{"vdp", Dim::None}}, {}}}},
+        {"drawprism", {{"mask", Dim::None}}, {point, {"layers", {{"vdp", Dim::None}}, {}}}},
+        {"drawbeach", {}, {point}},
+        {"drawfilestl", {{"file", Dim::Path}},
+         {vec("drawmove", Dim::Length), {"drawrotate", {{"angx", Dim::None}, {"angy", Dim::None}, {"angz", Dim::None}}, {}},
+          // drawscale multiplies the mesh's own coordinates (file units): x S.
+          vec("drawscale", Dim::Length)},
+         Special::StlScale},
+        {"fillbox", xyz(Dim::Length),
+         {{"modefill", {}, {}, Special::None, true}, point, vec("size", Dim::Length), vec("endpoint", Dim::Length)}},
+        {"matrixreset", {}, {}},
+        {"matrixsave", {}, {}},
+        {"matrixload", {}, {}},
+        vec("move", Dim::Length),
+        // rotate: angle and axis direction; scale: factors of the drawing (p' = M p is linear,
+        // so scaling every move and every shape coordinate by S scales the result by S).
+        {"rotate", {{"ang", Dim::None}, {"x", Dim::None}, {"y", Dim::None}, {"z", Dim::None}}, {}},
+        vec("scale", Dim::None),
+        {"shapeout", {{"file", Dim::Text}}, {}},
+    };
+}
+
+std::vector<Rule> motion_rules() {
+    auto seg = [](const char* name, std::vector<Rule> kids) { return Rule{name, segment_attrs(), std::move(kids)}; };
+    return {{"objreal",
+             {{"ref", Dim::None}},
+             {{"begin", {{"mov", Dim::None}, {"start", Dim::Time}, {"finish", Dim::Time}}, {}},
+              seg("mvnull", {}), seg("wait", {}), seg("mvrect", {vec("vel", Dim::Velocity)}),
+              seg("mvrectace", {vec("velini", Dim::Velocity), vec("ace", Dim::Accel)}),
+              seg("mvrot", {{"vel", {{"ang", Dim::AngVel}}, {}}, vec("axisp1", Dim::Length), vec("axisp2", Dim::Length)}),
+              seg("mvrectsinu", {vec("freq", Dim::Freq), vec("ampl", Dim::Length), vec("phase", Dim::None)})}}};
+}
+
+std::vector<Rule> casedef_rules() {
+    return {
+        {"constantsdef",
+         {},
+         {{"lattice", {{"bound", Dim::None}, {"fluid", Dim::None}}, {}}, vec("gravity", Dim::Accel),
+          value("rhop0", Dim::None), value("rhopgradient", Dim::None), gated("hswl", Dim::Length),
+          value("gamma", Dim::None), gated("speedsystem", Dim::Velocity), value("coefsound", Dim::None),
+          gated("speedsound", Dim::Velocity), value("coefh", Dim::None), value("hdp", Dim::None),
+          value("cflnumber", Dim::None), gated("h", Dim::Length), gated("b", Dim::Pressure),
+          gated("massbound", Dim::Mass), gated("massfluid", Dim::Mass)}},
+        {"mkconfig",
+         {{"boundcount", Dim::None}, {"fluidcount", Dim::None}},
+         {{"mkorientbound", {{"mk", Dim::None}, {"orient", Dim::Text}}, {}},
+          {"mkorientfluid", {{"mk", Dim::None}, {"orient", Dim::Text}}, {}}}},
+        {"geometry",
+         {},
+         {{"definition", {{"dp", Dim::Length}},
+           {vec("pointref", Dim::Length), vec("pointmin", Dim::Length), vec("pointmax", Dim::Length)}},
+          {"commands", {}, {{"mainlist", {}, mainlist_rules()}}}}},
+        {"floatings",
+         {},
+         {{"floating",
+           {{"mkbound", Dim::None}, {"rhopbody", Dim::None}, {"property", Dim::Text}},
+           {value("massbody", Dim::Mass), value("masspart", Dim::Mass), vec("center", Dim::Length),
+            vec("inertia", Dim::Inertia),
+            {"inertiafull", {}, {{"values", {{"v11", Dim::Inertia}, {"v12", Dim::Inertia}, {"v13", Dim::Inertia},
+                                             {"v21", Dim::Inertia}, {"v22", Dim::Inertia}, {"v23", Dim::Inertia},
+                                             {"v31", Dim::Inertia}, {"v32", Dim::Inertia}, {"v33", Dim::Inertia}}, {}}}},
+            vec("translationDOF", Dim::None), vec("rotationDOF", Dim::None), vec("linearvelini", Dim::Velocity),
+            vec("angularvelini", Dim::AngVel)}}}},
+        {"properties",
+         {},
+         {{"links", {}, {{"link", {{"mkbound", Dim::None}, {"mkfluid", Dim::None}, {"property", Dim::Text}}, {}}}},
+          material_rule("property", {{"name", Dim::Text}}),
+          {"propertyfile", {{"file", Dim::Path}, {"path", Dim::Text}}, {}}}},
+        {"motion", {}, motion_rules()},
+    };
+}
+
+std::vector<Rule> execution_rules() {
+    const std::vector<Attr> body = {{"id", Dim::Text}, {"mkbound", Dim::None}, {"modelfile", Dim::Path},
+                                    {"modelnormal", Dim::Text}};
+    const std::vector<Attr> domain = {{"x", Dim::Domain}, {"y", Dim::Domain}, {"z", Dim::Domain}};
+    return {
+        {"special",
+         {},
+         {{"wavepaddles",
+           {},
+           {{"piston_solitary",
+             {},
+             {value("mkbound", Dim::None), value("theory", Dim::None), value("start", Dim::Time),
+              value("depth", Dim::Length), value("waveheight", Dim::Length), value("durationcoef", Dim::None),
+              vec("pistondir", Dim::None), value("waves", Dim::None),
+              {"savemotion", {{"time", Dim::Time}, {"timedt", Dim::Time}, {"xpos", Dim::Length},
+                              {"ypos", Dim::Length}, {"zpos", Dim::Length}}, {}},
+              value("startcoef*", Dim::None), value("waveheight*", Dim::Length), value("durationcoef*", Dim::None)}}}},
+          {"gauges",
+           {},
+           {{"default", {}, gauge_timing({})},
+            {"swl", {{"name", Dim::Text}},
+             gauge_timing({{"pointdp", {{"coefdp", Dim::None}, {"value", Dim::Length}}, {}}, vec("point0", Dim::Length),
+                           vec("point2", Dim::Length), {"masslimit", {{"coef", Dim::None}}, {}}})},
+            {"velocity", {{"name", Dim::Text}}, gauge_timing({vec("point", Dim::Length)})}}},
+          {"chrono",
+           {},
+           {value("savedata", Dim::Time), value("schemescale", Dim::None), value("collisiondp", Dim::None),
+            value("distancedp", Dim::None), material_rule("bodyfixed", body), material_rule("bodyfloating", body),
+            material_rule("bodymoving", body)}},
+          {"surge", {}, {}}}},
+        {"parameters",
+         {},
+         {{"parameter", {}, {}, Special::Parameter},
+          {"simulationdomain", {}, {{"posmin", domain, {}}, {"posmax", domain, {}}}}}},
+    };
+}
+
+const Rule& case_rules() {
+    static const Rule r{"case", {}, {{"casedef", {}, casedef_rules()}, {"execution", {}, execution_rules()}}};
+    return r;
+}
+
+// Parameter keys by what their value is (execution/parameters, as read_execution.cpp).
+const std::set<std::string> kParamNone = {"StepAlgorithm", "VerletSteps", "Kernel", "ViscoTreatment",
+                                          "ViscoBoundFactor", "DensityDT", "DensityDTvalue", "Boundary",
+                                          "SlipMode", "Shifting", "RigidAlgorithm", "CoefDtMin",
+                                          "RhopOutMin", "RhopOutMax", "PartsOutMax"};
+const std::set<std::string> kParamTime = {"FtPause", "DtIni", "DtMin", "DtFixed", "TimeMax", "TimeOut"};
+// Read by gencase with a warning and never used by Surge: copied as written, listed in the notes.
+const std::set<std::string> kParamUnused = {"SavePosDouble", "PosDouble", "WrnPartsOut", "FtSaveAcce",
+                                            "FtSaveMotion", "SaveFtAce", "ShiftCoef", "ShiftTFS",
+                                            "NstepsBreak", "SvAllSteps", "MinFluidStop", "MdbcFastSingle",
+                                            "DtAllParticles", "DtFixedFile", "FtIgnoreRadius",
+                                            "MdbcThreshold", "MdbcCorrector"};
+
+std::string trim(const std::string& s) {
+    const auto b = s.find_first_not_of(" \t\r\n");
+    const auto e = s.find_last_not_of(" \t\r\n");
+    return b == std::string::npos ? "" : s.substr(b, e - b + 1);
+}
+
+bool parse_number(const std::string& text, double& out) {
+    const std::string t = trim(text);
+    if (t.empty()) return false;
+    char* end = nullptr;
+    out = std::strtod(t.c_str(), &end);
+    return *end == '\0' && std::isfinite(out);
+}
+
+// True when any piece of the text (split on blanks , ; | and brackets) is a number.
+bool carries_number(const char* text) {
+    std::string piece;
+    double v = 0;
+    for (const char* c = text;; ++c) {
+        if (*c == '\0' || std::strchr(" \t\r\n,;|()[]", *c)) {
+            if (parse_number(piece, v)) return true;
+            piece.clear();
+            if (*c == '\0') return false;
+        } else {
+            piece += *c;
+        }
+    }
+}
+
+// Shortest text that reads back as the same double (std::to_chars round trip).
+std::string fmt(double v) {
+    if (v == 0) return "0";
+    char buf[64];
+    const auto r = std::to_chars(buf, buf + sizeof buf, v);
+    return std::string(buf, r.ptr);
+}
+
+bool name_matches(const std::string& pattern, const char* name) {
+    if (pattern.empty() || pattern.back() != '*') return pattern == name;
+    const std::string prefix = pattern.substr(0, pattern.size() - 1);
+    if (std::strncmp(name, prefix.c_str(), prefix.size())) return false;
+    const char* rest = name + prefix.size();
+    if (!*rest) return false;
+    for (; *rest; ++rest)
+        if (*rest < '0' || *rest > '9') return false;
+    return true;
+}
+
+const Rule* find_rule(const Rule& parent, const char* name) {
+    for (const Rule& k : parent.kids)  // exact names first: waveheight before waveheight*
+        if (k.name == name) return &k;
+    for (const Rule& k : parent.kids)
+        if (name_matches(k.name, name)) return &k;
+    return nullptr;
+}
+
+bool is_note_attr(const char* name) { return !std::strcmp(name, "comment") || !std::strcmp(name, "units_comment"); }
+
+class Scaler {
+public:
+    Scaler(std::string file, double s, int dim, int visco_treatment, fs::path in_dir, fs::path out_dir)
+        : file_(std::move(file)), s_(s), dim_(dim), visco_treatment_(visco_treatment),
+          in_dir_(std::move(in_dir)), out_dir_(std::move(out_dir)) {}
+
+    double factor(Dim d) const {
+        const double r = std::sqrt(s_);
+        switch (d) {
+            case Dim::Length: return s_;
+            case Dim::Pressure: return s_;  // rho g L
+            case Dim::Time:
+            case Dim::Velocity: return r;
+            case Dim::AngVel:
+            case Dim::Freq: return 1 / r;
+            case Dim::Mass: return std::pow(s_, dim_);        // per unit width in 2-D
+            case Dim::Inertia: return std::pow(s_, dim_ + 2);  // mass x length^2
+            default: return 1;
+        }
+    }
+
+    void walk(XMLElement* e, const Rule& r) {
+        if (r.special == Special::Parameter) {
+            walk_parameter(e);
+            return;
+        }
+        const bool gated_off = r.special == Special::AutoGated && auto_on(e);
+        for (const tinyxml2::XMLAttribute* a = e->FirstAttribute(); a; a = a->Next()) {
+            if (is_note_attr(a->Name())) continue;
+            const Attr* rule = nullptr;
+            for (const Attr& ra : r.attrs)
+                if (!std::strcmp(ra.name, a->Name())) rule = &ra;
+            if (!rule) {
+                if (carries_number(a->Value()))
+                    fail(e, std::string("attribute ") + a->Name() + "=\"" + a->Value() +
+                                "\" carries a number surge scale cannot classify (length, time, ...); "
+                                "it refuses to copy it unscaled");
+                continue;
+            }
+            if (gated_off && !std::strcmp(a->Name(), "value")) continue;  // auto: gencase computes it
+            scale_attr(e, rule->name, rule->dim);
+        }
+        if (!r.text && e->GetText() && carries_number(e->GetText()))
+            fail(e, "the element's text carries a number surge scale cannot classify");
+        for (XMLElement* k = e->FirstChildElement(); k; k = k->NextSiblingElement()) {
+            if (k->Name()[0] == '_') {
+                disabled_ = true;
+                continue;
+            }
+            if (const Rule* kr = find_rule(r, k->Name())) walk(k, *kr);
+            else check_unknown(k, e);
+        }
+        if (r.special == Special::StlScale && !e->FirstChildElement("drawscale")) {
+            // No drawscale means 1: the scaled case needs S.
+            XMLElement* d = e->InsertNewChildElement("drawscale");
+            for (const char* c : {"x", "y", "z"}) d->SetAttribute(c, fmt(s_).c_str());
+            report_.values_scaled += 3;
+        }
+    }
+
+    void finish_notes(const XMLElement* root) {
+        auto& n = report_.not_scaled;
+        const double visco = visco_value(root);
+        if (visco_treatment_ == 2 || visco_treatment_ == 3) {
+            n.push_back("laminar viscosity Visco = " + fmt(visco) +
+                        " m^2/s kept (a kinematic viscosity): the Reynolds number U L / nu grows by S^1.5, "
+                        "Froude and Reynolds similarity cannot both hold with the same fluid");
+        } else {
+            n.push_back("artificial viscosity alpha (Visco = " + fmt(visco) +
+                        ") kept, it is dimensionless: its numerical viscosity alpha h c0 / 8 scales as S^1.5, "
+                        "as Froude similarity asks (Monaghan 1992)");
+        }
+        n.push_back("surface tension is not in the model: effects of the Weber number are absent at any scale");
+        if (!unused_.empty()) {
+            std::string list;
+            for (const auto& k : unused_) list += (list.empty() ? "" : ", ") + k;
+            n.push_back("parameters not used by Surge copied as written: " + list);
+        }
+        if (disabled_) n.push_back("disabled (_-prefixed) elements copied as written, unscaled");
+        for (const auto& p : property_files_)
+            n.push_back("property file " + p + " referenced, not rewritten (its friction coefficients are dimensionless)");
+        if (paths_rewritten_) n.push_back("relative file names rewritten for the output's folder");
+    }
+
+    ScaleReport report() const { return report_; }
+
+private:
+    [[noreturn]] void fail(const XMLElement* e, const std::string& msg) const {
+        throw InputError(file_, e ? e->GetLineNum() : 0, e ? e->Name() : "", msg);
+    }
+
+    bool auto_on(const XMLElement* e) const {
+        const char* a = e->Attribute("auto");
+        if (!a || !std::strcmp(a, "true") || !std::strcmp(a, "1")) return true;
+        if (!std::strcmp(a, "false") || !std::strcmp(a, "0")) return false;
+        fail(e, std::string("attribute auto=\"") + a + "\" is not true/false");
+    }
+
+    void scale_attr(XMLElement* e, const char* name, Dim d) {
+        const std::string v = e->Attribute(name);
+        if (d == Dim::Path) return rewrite_path(e, name, v);
+        if (d == Dim::Domain) return scale_domain(e, name, v);
+        const double f = factor(d);
+        if (f == 1 || trim(v) == "auto") return;
+        double x = 0;
+        if (!parse_number(v, x)) fail(e, std::string("attribute ") + name + "=\"" + v + "\" is not a number");
+        e->SetAttribute(name, fmt(x * f).c_str());
+        ++report_.values_scaled;
+    }
+
+    // simulationdomain: default, default+N (N a length), default-N% (a fraction), or a number.
+    void scale_domain(XMLElement* e, const char* name, const std::string& v) {
+        std::string t;
+        for (char c : v)
+            if (c != ' ') t += c;
+        if (t.rfind("default", 0) != 0) return scale_attr(e, name, Dim::Length);
+        const std::string off = t.substr(7);
+        if (off.empty() || off.back() == '%') return;
+        double x = 0;
+        if ((off[0] != '+' && off[0] != '-') || !parse_number(off, x))
+            fail(e, std::string("cannot read ") + name + "=\"" + v +
+                        "\" (expected default, default+N, default-N% or a number)");
+        x *= s_;
+        e->SetAttribute(name, ("default" + std::string(x < 0 ? "-" : "+") + fmt(std::fabs(x))).c_str());
+        ++report_.values_scaled;
+    }
+
+    // A relative file name is relative to the XML's folder: keep it pointing at the same file.
+    void rewrite_path(XMLElement* e, const char* name, const std::string& v) {
+        if (std::string(e->Name()) == "propertyfile") property_files_.push_back(v);
+        if (v.empty() || fs::path(v).is_absolute() || in_dir_ == out_dir_) return;
+        const fs::path target = (in_dir_ / v).lexically_normal();
+        fs::path rel = target.lexically_relative(out_dir_);
+        if (rel.empty()) rel = target;
+        e->SetAttribute(name, rel.generic_string().c_str());
+        paths_rewritten_ = true;
+    }
+
+    void walk_parameter(XMLElement* e) {
+        const std::string key = e->Attribute("key") ? e->Attribute("key") : "";
+        Dim d = Dim::Text;
+        if (key.empty()) fail(e, "missing attribute key");
+        if (key[0] == '_' || key[0] == '#') d = Dim::Text;  // switched off, as in DualSPHysics
+        else if (kParamNone.count(key) || key == "Visco") d = Dim::None;  // Visco: see finish_notes
+        else if (kParamTime.count(key)) d = Dim::Time;
+        else if (kParamUnused.count(key)) unused_.insert(key);
+        else fail(e, "unknown parameter key \"" + key + "\" (surge scale cannot tell how its value scales)");
+        const Rule r{"parameter", {{"key", Dim::Text}, {"value", d}}, {}};
+        walk(e, r);
+    }
+
+    double visco_value(const XMLElement* root) const {
+        const XMLElement* p = root->FirstChildElement("execution");
+        p = p ? p->FirstChildElement("parameters") : nullptr;
+        double v = 0;
+        for (const XMLElement* k = p ? p->FirstChildElement("parameter") : nullptr; k;
+             k = k->NextSiblingElement("parameter"))
+            if (k->Attribute("key", "Visco")) parse_number(k->Attribute("value") ? k->Attribute("value") : "", v);
+        return v;
+    }
+
+    // An element outside the rules: fine if it carries no number anywhere, else an error.
+    void check_unknown(const XMLElement* k, const XMLElement* parent) const {
+        for (const tinyxml2::XMLAttribute* a = k->FirstAttribute(); a; a = a->Next())
+            if (!is_note_attr(a->Name()) && carries_number(a->Value()))
+                fail(k, std::string("unknown element inside <") + parent->Name() + "> carries a number (" +
+                            a->Name() + "=\"" + a->Value() +
+                            "\"); surge scale cannot tell how it scales and refuses to copy it unscaled");
+        if (k->GetText() && carries_number(k->GetText()))
+            fail(k, std::string("unknown element inside <") + parent->Name() +
+                        "> carries a number in its text; surge scale refuses to copy it unscaled");
+        for (const XMLElement* c = k->FirstChildElement(); c; c = c->NextSiblingElement())
+            if (c->Name()[0] != '_') check_unknown(c, k);
+    }
+
+    std::string file_;
+    double s_;
+    int dim_;
+    int visco_treatment_;
+    fs::path in_dir_, out_dir_;
+    ScaleReport report_;
+    std::set<std::string> unused_;
+    std::vector<std::string> property_files_;
+    bool disabled_ = false;
+    bool paths_rewritten_ = false;
+};
+
+// gencase's rule (read_casedef.cpp): 2-D when pointmin.y == pointmax.y.
+int case_dim(const std::string& file, const XMLElement* root) {
+    auto req = [&](const XMLElement* parent, const char* name) {
+        const XMLElement* k = parent->FirstChildElement(name);
+        if (!k) throw InputError(file, parent->GetLineNum(), parent->Name(), std::string("missing <") + name + "> element");
+        return k;
+    };
+    const XMLElement* def = req(req(req(root, "casedef"), "geometry"), "definition");
+    double y[2] = {0, 0};
+    const char* names[2] = {"pointmin", "pointmax"};
+    for (int i = 0; i < 2; ++i) {
+        const XMLElement* p = req(def, names[i]);
+        const char* v = p->Attribute("y");
+        if (!v || !parse_number(v, y[i]))
+            throw InputError(file, p->GetLineNum(), p->Name(), "attribute y must be a number");
+    }
+    return y[0] == y[1] ? 2 : 3;
+}
+
+int visco_treatment(const XMLElement* root) {
+    const XMLElement* p = root->FirstChildElement("execution");
+    p = p ? p->FirstChildElement("parameters") : nullptr;
+    int t = 1;  // DualSPHysics' and Surge's default: artificial
+    for (const XMLElement* k = p ? p->FirstChildElement("parameter") : nullptr; k;
+         k = k->NextSiblingElement("parameter"))
+        if (k->Attribute("key", "ViscoTreatment")) t = k->IntAttribute("value", 1);
+    return t;
+}
+
+// A comment may not contain "--" (XML 1.0 section 2.5).
+std::string comment_safe(std::string s) {
+    for (std::size_t p; (p = s.find("--")) != std::string::npos;) s.replace(p, 2, "- -");
+    if (!s.empty() && s.back() == '-') s += ' ';
+    return s;
+}
+
+std::string header_comment(double s, const Scaler& sc, const ScaleReport& rep) {
+    std::ostringstream os;
+    os << " surge scale: Froude similarity by the length factor S = " << fmt(s) << " (" << rep.dim
+       << "-D case).\n     lengths x " << fmt(sc.factor(Dim::Length)) << ", times and velocities x "
+       << fmt(sc.factor(Dim::Time)) << ", angular velocities and frequencies x " << fmt(sc.factor(Dim::AngVel))
+       << ",\n     masses x " << fmt(sc.factor(Dim::Mass)) << ", inertias x " << fmt(sc.factor(Dim::Inertia))
+       << ", pressures x " << fmt(sc.factor(Dim::Pressure))
+       << "; gravity, densities and dimensionless numbers kept.\n     Not scaled:";
+    for (const auto& n : rep.not_scaled) os << "\n     - " << n << ";";
+    os << " ";
+    return comment_safe(os.str());
+}
+
+void write_atomically(const std::string& out_path, const std::string& text) {
+    const fs::path out(out_path);
+    const fs::path tmp = out.parent_path() / ("." + out.filename().string() + ".tmp-" + std::to_string(::getpid()));
+    {
+        std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
+        f << text;
+        f.flush();
+        if (!f) {
+            std::error_code ec;
+            fs::remove(tmp, ec);
+            throw RunError("cannot write " + out_path + " (is its folder there and writable?)");
+        }
+    }
+    std::error_code ec;
+    fs::rename(tmp, out, ec);
+    if (ec) {
+        std::error_code ec2;
+        fs::remove(tmp, ec2);
+        throw RunError("cannot write " + out_path + ": " + ec.message());
+    }
+}
+}  // namespace
+
+ScaleReport scale_case(const std::string& in_path, double s, const std::string& out_path) {
+    if (!(s > 0) || !std::isfinite(s))
+        throw std::invalid_argument("scale: S must be a positive finite number (got " + fmt(s) + ")");
+    if (!fs::exists(in_path)) throw InputError(in_path, 0, "", "file not found");
+    tinyxml2::XMLDocument doc;
+    if (doc.LoadFile(in_path.c_str()) != tinyxml2::XML_SUCCESS)
+        throw InputError(in_path, doc.ErrorLineNum(), "", std::string("malformed XML: ") + doc.ErrorName());
+    XMLElement* root = doc.RootElement();
+    if (!root || std::string(root->Name()) != "case")
+        throw InputError(in_path, root ? root->GetLineNum() : 0, root ? root->Name() : "",
+                         "the root element must be <case> (a DualSPHysics GenCase XML)");
+    const int dim = case_dim(in_path, root);
+    const fs::path in_dir = fs::absolute(in_path).parent_path().lexically_normal();
+    const fs::path out_dir = fs::absolute(out_path).parent_path().lexically_normal();
+    Scaler sc(in_path, s, dim, visco_treatment(root), in_dir, out_dir);
+    sc.walk(root, case_rules());
+    sc.finish_notes(root);
+    ScaleReport rep = sc.report();
+    rep.dim = dim;
+
+    tinyxml2::XMLComment* note = doc.NewComment(header_comment(s, sc, rep).c_str());
+    tinyxml2::XMLNode* first = doc.FirstChild();
+    if (first && first->ToDeclaration()) doc.InsertAfterChild(first, note);
+    else doc.InsertFirstChild(note);
+    tinyxml2::XMLPrinter printer;
+    doc.Print(&printer);
+    write_atomically(out_path, printer.CStr());
+    return rep;
+}
+
+}  // namespace surge::gencase

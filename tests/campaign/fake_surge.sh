@@ -1,0 +1,45 @@
+#!/bin/bash
+# A stand-in for the surge tools that `surge campaign` runs (SURGE_EXE=this script), so the
+# campaign's tests run in seconds. It writes what each tool would, with known values:
+#   scale BASE S -o OUT        copies BASE to OUT
+#   gencase XML OUTDIR [--dp]  OUTDIR/case.xml (the XML it was given) and OUTDIR/args
+#   run CASEDIR ...            CASEDIR/out/run_summary.json: finished, wall_seconds 1.5
+#   post breaking CASEDIR -o F {"xb": 2.0 x S, "tb": 1.0}, S read from .../scale_S/...
+#   post floating CASEDIR -o F one body, dx = 0.05 m, mode sliding
+# FAKE_SURGE_FAIL=TEXT: `run` fails (status 3, run_summary "failed") when CASEDIR contains TEXT.
+# FAKE_SURGE_LOG=FILE: every call is appended to FILE (one line each).
+set -euo pipefail
+[ -n "${FAKE_SURGE_LOG:-}" ] && echo "$*" >> "$FAKE_SURGE_LOG"
+scale_of() { echo "$1" | sed -n 's#.*/scale_\([0-9.eE+-]*\)/.*#\1#p'; }
+case "$1" in
+  scale)
+    [ "$4" = "-o" ] || { echo "fake scale: usage scale BASE S -o OUT" >&2; exit 2; }
+    cp "$2" "$5" ;;
+  gencase)
+    mkdir -p "$3"
+    cp "$2" "$3/case.xml"
+    echo "${*:4}" > "$3/gencase_args" ;;
+  run)
+    casedir="$2"
+    mkdir -p "$casedir/out"
+    echo "${*:3}" > "$casedir/run_args"
+    if [ -n "${FAKE_SURGE_FAIL:-}" ] && [[ "$casedir" == *"$FAKE_SURGE_FAIL"* ]]; then
+      echo '{"status": "failed", "message": "fake blow-up", "wall_seconds": 0.5}' > "$casedir/out/run_summary.json"
+      echo "fake run: blow-up in $casedir" >&2
+      exit 3
+    fi
+    echo '{"status": "finished", "message": "fake", "wall_seconds": 1.5}' > "$casedir/out/run_summary.json" ;;
+  post)
+    [ "$4" = "-o" ] || { echo "fake post: usage post TOOL CASEDIR -o FILE" >&2; exit 2; }
+    case "$2" in
+      breaking)
+        s="$(scale_of "$3")"
+        xb=$(awk -v s="$s" 'BEGIN { printf "%.10g", 2.0 * s }')
+        echo "{\"xb\": $xb, \"tb\": 1.0, \"hb\": 0.03}" > "$5" ;;
+      floating)
+        printf 'mk,t0[s],t1[s],x0[m],y0[m],z0[m],x1[m],y1[m],z1[m],dx[m],displacement[m],max_speed[m/s],max_rotation[deg],mode\n' > "$5"
+        printf '30,0,1,2,0,0.03,2.05,0,0.035,0.05,0.0502,0.3,2,sliding\n' >> "$5" ;;
+      *) echo "fake post: unknown tool $2" >&2; exit 2 ;;
+    esac ;;
+  *) echo "fake surge: unknown command $1" >&2; exit 2 ;;
+esac

@@ -1,0 +1,558 @@
+// `surge scale CASE.xml S -o OUT.xml` (issue 7): Froude similarity of a case XML.
+//  1. gencase of a case scaled by S gives the same particles, each at S times its
+//     original position: the lattice is pointref + i dp, and pointref, dp and every shape
+//     coordinate are multiplied by S, so the same lattice points fall inside the same
+//     shapes (gencase's inside tolerances are in units of dp, so they scale too).
+//  2. Every number in the XML obeys the rules of docs/gencase.md ("surge scale"): the
+//     rules are written out again here (expected_factor), on purpose independently of the
+//     implementation's table, and both files are compared attribute by attribute.
+//  3. Bad input: one error line naming what is wrong, exit code != 0, no output file.
+#include "surge/core/case_file.hpp"
+#include "surge/gencase/shape.hpp"
+#include "test_support.hpp"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <tinyxml2.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <map>
+#include <set>
+
+namespace {
+namespace fs = std::filesystem;
+using surge::test::TempDir;
+using tinyxml2::XMLElement;
+
+constexpr double kS = 20;
+
+std::string q(const fs::path& p) { return "'" + p.string() + "'"; }
+
+surge::test::CommandResult scale(const fs::path& in, const std::string& s, const fs::path& out) {
+    return surge::test::run_surge("scale " + q(in) + " " + s + " -o " + q(out));
+}
+
+// A small 2-D case that uses what the flume examples lack: a floating body with given
+// mass, inertia and initial velocities, a moving box (mvrect, mvrot, mvrectsinu), fixed
+// hswl and speedsystem, laminar viscosity, velocity gauges and a simulation domain.
+const char* kHandXml = R"XML(<?xml version="1.0" encoding="UTF-8" ?>
+<!-- hand-written 2-D case for surge scale -->
+<case>
+    <casedef>
+        <constantsdef>
+            <gravity x="0" y="0" z="-9.81" />
+            <rhop0 value="1000" />
+            <hswl value="0.3" auto="false" />
+            <gamma value="7" />
+            <speedsystem value="1.7" auto="false" />
+            <coefsound value="20" />
+            <speedsound value="0" auto="true" />
+            <coefh value="1.2" />
+            <cflnumber value="0.2" />
+        </constantsdef>
+        <mkconfig boundcount="240" fluidcount="9" />
+        <geometry>
+            <definition dp="0.02" units_comment="metres (m)">
+                <pointmin x="-0.1" y="0" z="-0.1" />
+                <pointmax x="1.1" y="0" z="1.1" />
+            </definition>
+            <commands>
+                <mainlist>
+                    <setmkbound mk="0" />
+                    <drawbox>
+                        <boxfill>bottom | left | right</boxfill>
+                        <point x="0" y="-1" z="0" />
+                        <size x="1" y="2" z="1" />
+                    </drawbox>
+                    <!-- a moving paddle -->
+                    <setmkbound mk="1" />
+                    <drawbox>
+                        <boxfill>solid</boxfill>
+                        <point x="0.1" y="-1" z="0.1" />
+                        <size x="0.06" y="2" z="0.5" />
+                    </drawbox>
+                    <!-- a floating box above the water -->
+                    <setmkbound mk="2" />
+                    <move x="0.5" y="0" z="0.5" />
+                    <drawbox>
+                        <boxfill>solid</boxfill>
+                        <point x="0" y="-1" z="0" />
+                        <size x="0.1" y="2" z="0.1" />
+                    </drawbox>
+                    <matrixreset />
+                    <setmkfluid mk="0" />
+                    <fillbox x="0.7" y="0" z="0.1">
+                        <modefill>void</modefill>
+                        <point x="0" y="-1" z="0" />
+                        <size x="1" y="2" z="0.3" />
+                    </fillbox>
+                </mainlist>
+            </commands>
+        </geometry>
+        <floatings>
+            <floating mkbound="2">
+                <massbody value="5" />
+                <center x="0.55" y="0" z="0.55" />
+                <inertia x="0.01" y="0.02" z="0.03" />
+                <linearvelini x="0.1" y="0" z="-0.2" />
+                <angularvelini x="0" y="0.5" z="0" />
+            </floating>
+        </floatings>
+        <motion>
+            <objreal ref="1">
+                <begin mov="1" start="0.1" />
+                <mvrect id="1" duration="0.5" next="2">
+                    <vel x="0.2" y="0" z="0.05" />
+                </mvrect>
+                <mvrot id="2" duration="0.3" next="3" anglesunits="degrees">
+                    <vel ang="10" />
+                    <axisp1 x="0.13" y="-1" z="0.1" />
+                    <axisp2 x="0.13" y="1" z="0.1" />
+                </mvrot>
+                <mvrectsinu id="3" duration="1" anglesunits="degrees">
+                    <freq x="1.5" y="0" z="0" />
+                    <ampl x="0.05" y="0" z="0" />
+                    <phase x="90" y="0" z="0" />
+                </mvrectsinu>
+            </objreal>
+        </motion>
+    </casedef>
+    <execution>
+        <special>
+            <gauges>
+                <default>
+                    <computedt value="0.01" />
+                    <computetime start="0.1" end="2" />
+                </default>
+                <swl name="g1">
+                    <pointdp value="0.01" />
+                    <point0 x="0.6" y="0" z="0" />
+                    <point2 x="0.6" y="0" z="0.5" />
+                </swl>
+                <velocity name="v1">
+                    <point x="0.6" y="0" z="0.1" />
+                </velocity>
+            </gauges>
+        </special>
+        <parameters>
+            <parameter key="ViscoTreatment" value="3" comment="laminar" />
+            <parameter key="Visco" value="1e-6" />
+            <parameter key="DtFixed" value="1e-5" />
+            <parameter key="TimeMax" value="1" />
+            <parameter key="TimeOut" value="0.05" />
+            <simulationdomain>
+                <posmin x="default-10%" y="default" z="default+0.1" />
+                <posmax x="default" y="default" z="1.5" />
+            </simulationdomain>
+        </parameters>
+    </execution>
+</case>
+)XML";
+
+// ---- 2. the rules, attribute by attribute -------------------------------------------------
+
+enum class Kind { Same, Length, Time, Velocity, AngVel, Freq, Mass, Inertia, DomainLength };
+
+bool is_xyz(const std::string& a) { return a == "x" || a == "y" || a == "z"; }
+bool auto_off(const XMLElement* e) { return e->Attribute("auto", "false"); }
+std::string parent_of(const XMLElement* e) {
+    const XMLElement* p = e->Parent() ? e->Parent()->ToElement() : nullptr;
+    return p ? p->Name() : "";
+}
+
+// docs/gencase.md, "surge scale", as a function of (element, attribute).
+Kind expected_kind(const XMLElement* e, const std::string& a) {
+    const std::string el = e->Name(), up = parent_of(e);
+    const bool v = a == "value";
+    // lengths
+    if (el == "definition" && a == "dp") return Kind::Length;
+    if ((el == "pointref" || el == "pointmin" || el == "pointmax") && is_xyz(a)) return Kind::Length;
+    if ((up == "drawbox" || up == "drawprism" || up == "drawbeach" || up == "fillbox") &&
+        (el == "point" || el == "size" || el == "endpoint") && is_xyz(a))
+        return Kind::Length;
+    if ((el == "fillbox" || el == "move" || el == "drawmove" || el == "drawscale") && is_xyz(a)) return Kind::Length;
+    if (el == "hswl" && v && auto_off(e)) return Kind::Length;
+    if ((el == "point0" || el == "point2" || (el == "point" && up == "velocity")) && is_xyz(a)) return Kind::Length;
+    if (el == "pointdp" && v) return Kind::Length;
+    if (up == "piston_solitary" && v && (el == "depth" || el.rfind("waveheight", 0) == 0)) return Kind::Length;
+    if ((el == "center" || el == "axisp1" || el == "axisp2" || el == "ampl") && is_xyz(a)) return Kind::Length;
+    if (el == "posmin" || el == "posmax") return Kind::DomainLength;
+    // times
+    if (el == "parameter" && v) {
+        for (const char* k : {"TimeMax", "TimeOut", "DtIni", "DtMin", "DtFixed", "FtPause"})
+            if (e->Attribute("key", k)) return Kind::Time;
+        return Kind::Same;
+    }
+    if (el == "computedt" && v) return Kind::Time;
+    if (el == "computetime" && (a == "start" || a == "end")) return Kind::Time;
+    if (el == "begin" && a == "start") return Kind::Time;
+    if (a == "duration") return Kind::Time;
+    if (el == "start" && up == "piston_solitary" && v) return Kind::Time;
+    // velocities, angular velocities, frequencies
+    if ((el == "speedsystem" || el == "speedsound") && v && auto_off(e)) return Kind::Velocity;
+    if ((el == "linearvelini" || (el == "vel" && up == "mvrect")) && is_xyz(a)) return Kind::Velocity;
+    if ((el == "angularvelini" && is_xyz(a)) || (el == "vel" && up == "mvrot" && a == "ang")) return Kind::AngVel;
+    if (el == "freq" && is_xyz(a)) return Kind::Freq;
+    // masses and inertias
+    if (el == "massbody" && v) return Kind::Mass;
+    if (el == "inertia" && is_xyz(a)) return Kind::Inertia;
+    return Kind::Same;
+}
+
+double factor(Kind k, int dim) {
+    switch (k) {
+        case Kind::Length:
+        case Kind::DomainLength: return kS;
+        case Kind::Time:
+        case Kind::Velocity: return std::sqrt(kS);
+        case Kind::AngVel:
+        case Kind::Freq: return 1 / std::sqrt(kS);
+        case Kind::Mass: return std::pow(kS, dim);
+        case Kind::Inertia: return std::pow(kS, dim + 2);
+        default: return 1;
+    }
+}
+
+struct Tally {
+    std::map<Kind, int> n;
+    std::vector<std::string> problems;
+    int count(Kind k) const { return n.count(k) ? n.at(k) : 0; }
+};
+
+double num(const std::string& s) { return std::strtod(s.c_str(), nullptr); }
+
+void compare_value(const XMLElement* e, const std::string& a, const std::string& orig, const std::string& got,
+                   int dim, Tally& t) {
+    const Kind k = expected_kind(e, a);
+    ++t.n[k];
+    auto where = [&] { return std::string("line ") + std::to_string(e->GetLineNum()) + " <" + e->Name() + "> " + a; };
+    if (k == Kind::Same) {
+        if (orig != got) t.problems.push_back(where() + ": \"" + orig + "\" became \"" + got + "\", expected unchanged");
+        return;
+    }
+    std::string o = orig, g = got;
+    if (k == Kind::DomainLength && o.rfind("default", 0) == 0) {
+        // default: unchanged; default-N%: a fraction, unchanged; default+N: N x S.
+        if (o == "default" || o.back() == '%') {
+            if (o != g) t.problems.push_back(where() + ": \"" + o + "\" became \"" + g + "\"");
+            return;
+        }
+        if (g.rfind("default", 0) != 0) {
+            t.problems.push_back(where() + ": lost its default");
+            return;
+        }
+        o = o.substr(7), g = g.substr(7);
+    }
+    const double expect = num(o) * factor(k, dim), have = num(g);
+    // The writer prints the shortest text that reads back as the same double; 1e-12
+    // relative allows only for a different rounding of the factor.
+    if (std::fabs(have - expect) > 1e-12 * std::fabs(expect))
+        t.problems.push_back(where() + ": " + o + " became " + g + ", expected " + std::to_string(expect));
+}
+
+void compare_elements(const XMLElement* a, const XMLElement* b, int dim, Tally& t) {
+    if (std::strcmp(a->Name(), b->Name())) {
+        t.problems.push_back("line " + std::to_string(a->GetLineNum()) + ": <" + a->Name() + "> became <" + b->Name() + ">");
+        return;
+    }
+    std::set<std::string> seen;
+    for (const auto* at = a->FirstAttribute(); at; at = at->Next()) {
+        seen.insert(at->Name());
+        const char* got = b->Attribute(at->Name());
+        if (!got) t.problems.push_back(std::string("<") + a->Name() + "> lost attribute " + at->Name());
+        else compare_value(a, at->Name(), at->Value(), got, dim, t);
+    }
+    for (const auto* at = b->FirstAttribute(); at; at = at->Next())
+        if (!seen.count(at->Name())) t.problems.push_back(std::string("<") + b->Name() + "> gained attribute " + at->Name());
+    if (std::string(a->GetText() ? a->GetText() : "") != (b->GetText() ? b->GetText() : ""))
+        t.problems.push_back(std::string("<") + a->Name() + "> text changed");
+    const XMLElement* kb = b->FirstChildElement();
+    for (const XMLElement* ka = a->FirstChildElement(); ka; ka = ka->NextSiblingElement()) {
+        if (!kb) {
+            t.problems.push_back(std::string("<") + a->Name() + "> lost child <" + ka->Name() + ">");
+            return;
+        }
+        compare_elements(ka, kb, dim, t);
+        kb = kb->NextSiblingElement();
+    }
+    for (; kb; kb = kb->NextSiblingElement())  // only drawfilestl may gain its drawscale
+        if (std::strcmp(kb->Name(), "drawscale") || std::strcmp(a->Name(), "drawfilestl"))
+            t.problems.push_back(std::string("<") + a->Name() + "> gained child <" + kb->Name() + ">");
+}
+
+void collect_comments(const tinyxml2::XMLNode* n, std::vector<std::string>& out) {
+    for (const tinyxml2::XMLNode* k = n->FirstChild(); k; k = k->NextSibling()) {
+        if (k->ToComment()) out.push_back(k->Value());
+        collect_comments(k, out);
+    }
+}
+
+struct Compared {
+    Tally tally;
+    std::string header;  // the comment surge scale adds
+};
+
+Compared compare_files(const fs::path& orig, const fs::path& scaled, int dim) {
+    tinyxml2::XMLDocument a, b;
+    EXPECT_EQ(a.LoadFile(orig.string().c_str()), tinyxml2::XML_SUCCESS) << orig;
+    EXPECT_EQ(b.LoadFile(scaled.string().c_str()), tinyxml2::XML_SUCCESS) << scaled;
+    Compared c;
+    if (!a.RootElement() || !b.RootElement()) return c;
+    compare_elements(a.RootElement(), b.RootElement(), dim, c.tally);
+    // Every comment kept, in order, after the one surge scale puts at the top.
+    std::vector<std::string> ca, cb;
+    collect_comments(&a, ca);
+    collect_comments(&b, cb);
+    EXPECT_EQ(cb.size(), ca.size() + 1);
+    if (!cb.empty()) {
+        c.header = cb[0];
+        EXPECT_EQ(std::vector<std::string>(cb.begin() + 1, cb.end()), ca);
+        // The note is the first thing after the declaration.
+        const tinyxml2::XMLNode* n = b.FirstChild();
+        if (n && n->ToDeclaration()) n = n->NextSibling();
+        EXPECT_TRUE(n && n->ToComment() && c.header == n->Value()) << "the note is not at the top";
+    }
+    return c;
+}
+
+std::string join(const std::vector<std::string>& v) {
+    std::string s;
+    for (const auto& x : v) s += x + "\n";
+    return s;
+}
+
+// ---- 1. gencase of the scaled case --------------------------------------------------------
+
+nlohmann::json summary(const fs::path& dir) {
+    std::ifstream f(dir / "case_summary.json");
+    return nlohmann::json::parse(f);
+}
+
+// gencase of both files; same counts per type; scaled position = S x original position.
+void expect_same_particles_scaled(const fs::path& orig_xml, const fs::path& scaled_xml, const TempDir& d) {
+    const fs::path a = d / "orig_case", b = d / "scaled_case";
+    const auto ra = surge::test::run_surge("gencase " + q(orig_xml) + " " + q(a) + " --quiet");
+    ASSERT_EQ(ra.exit_code, 0) << ra.output;
+    const auto rb = surge::test::run_surge("gencase " + q(scaled_xml) + " " + q(b) + " --quiet");
+    ASSERT_EQ(rb.exit_code, 0) << rb.output;
+    const auto ja = summary(a), jb = summary(b);
+    for (const char* t : {"fixed", "moving", "floating", "fluid", "total"})
+        EXPECT_EQ(ja["counts"][t], jb["counts"][t]) << orig_xml << ": " << t;
+    EXPECT_GT(ja["counts"]["fluid"].get<long>(), 0);
+    const auto ma = surge::read_case_file((a / "case.h5").string());
+    const auto mb = surge::read_case_file((b / "case.h5").string());
+    ASSERT_EQ(ma.particles.size(), mb.particles.size());
+    EXPECT_EQ(ma.dim, mb.dim);
+    EXPECT_NEAR(mb.dp / ma.dp, kS, 1e-12 * kS);
+    // A position is pointref + i dp, a few roundings of a double: 1e-9 relative (with dp
+    // as the scale of coordinates near zero) is far above that and far below a lattice
+    // shift, which would be a whole S dp.
+    std::size_t bad = 0;
+    for (std::size_t i = 0; i < ma.particles.size(); ++i) {
+        EXPECT_EQ(ma.particles.type[i], mb.particles.type[i]);
+        EXPECT_EQ(ma.particles.mk[i], mb.particles.mk[i]);
+        for (int c = 0; c < 3; ++c) {
+            const double want = kS * ma.particles.pos[3 * i + c], got = mb.particles.pos[3 * i + c];
+            if (std::fabs(got - want) > 1e-9 * (std::fabs(want) + mb.dp)) ++bad;
+        }
+    }
+    EXPECT_EQ(bad, 0u) << orig_xml << ": coordinates not at S x the original";
+    // Floating masses x S^D (given massbody, or rhopbody x count x dp^D).
+    ASSERT_EQ(ma.floatings.size(), mb.floatings.size());
+    for (std::size_t f = 0; f < ma.floatings.size(); ++f)
+        EXPECT_NEAR(mb.floatings[f].mass / ma.floatings[f].mass, std::pow(kS, ma.dim), 1e-9 * std::pow(kS, ma.dim));
+}
+
+fs::path scaled_example(const std::string& name, const TempDir& d) {
+    const fs::path out = d / ("scaled_" + name);
+    const auto r = scale(surge::test::example(name), "20", out);
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    return out;
+}
+}  // namespace
+
+TEST(Scale, FlumeScaledBy20GivesTheSameParticlesAt20TimesThePositions) {
+    TempDir d;
+    expect_same_particles_scaled(surge::test::example("flume2d_coarse.xml"), scaled_example("flume2d_coarse.xml", d), d);
+}
+
+TEST(Scale, FlatFlumeScaledBy20GivesTheSameParticlesAt20TimesThePositions) {
+    TempDir d;
+    expect_same_particles_scaled(surge::test::example("flat_flume2d_coarse.xml"),
+                                 scaled_example("flat_flume2d_coarse.xml", d), d);
+}
+
+TEST(Scale, HandWrittenCaseScaledGivesTheSameParticles) {
+    TempDir d;
+    surge::test::write_file(d / "hand.xml", kHandXml);
+    const auto r = scale(d / "hand.xml", "20", d / "out" / "hand_x20.xml");
+    // The output folder must exist: nothing is created behind the user's back.
+    EXPECT_NE(r.exit_code, 0);
+    fs::create_directories(d / "out");
+    const auto r2 = scale(d / "hand.xml", "20", d / "out" / "hand_x20.xml");
+    ASSERT_EQ(r2.exit_code, 0) << r2.output;
+    expect_same_particles_scaled(d / "hand.xml", d / "out" / "hand_x20.xml", d);
+}
+
+// An STL body scaled into another folder: drawscale x S is added, the file name rewritten.
+TEST(Scale, StlGetsDrawscaleAndItsPathFollowsTheOutput) {
+    TempDir d;
+    fs::create_directories(d / "in");
+    fs::create_directories(d / "out");
+    surge::gencase::write_stl_box((d / "in" / "cube.stl").string(), surge::Vec3(0.1, 0.1, 0.1),
+                                  surge::Vec3(0.04, 0.04, 0.04));
+    surge::test::write_file(d / "in" / "stl.xml", R"(<?xml version="1.0" ?>
+<case><casedef>
+  <constantsdef><coefh value="1.0" /></constantsdef>
+  <geometry>
+    <definition dp="0.01"><pointmin x="0" y="0" z="0" /><pointmax x="0.3" y="0.3" z="0.3" /></definition>
+    <commands><mainlist>
+      <setmkfluid mk="0" />
+      <drawbox><boxfill>solid</boxfill><point x="0.2" y="0.2" z="0" /><size x="0.05" y="0.05" z="0.05" /></drawbox>
+      <setmkbound mk="3" />
+      <drawfilestl file="cube.stl"><drawmove x="0.01" y="0" z="0.02" /></drawfilestl>
+    </mainlist></commands>
+  </geometry>
+  <floatings><floating mkbound="3" rhopbody="2000" /></floatings>
+</casedef></case>
+)");
+    const fs::path out = d / "out" / "stl_x20.xml";
+    const auto r = scale(d / "in" / "stl.xml", "20", out);
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    tinyxml2::XMLDocument doc;
+    ASSERT_EQ(doc.LoadFile(out.string().c_str()), tinyxml2::XML_SUCCESS);
+    const XMLElement* stl = doc.RootElement()->FirstChildElement("casedef")->FirstChildElement("geometry")
+                                ->FirstChildElement("commands")->FirstChildElement("mainlist")
+                                ->FirstChildElement("drawfilestl");
+    ASSERT_TRUE(stl);
+    EXPECT_STREQ(stl->Attribute("file"), "../in/cube.stl");
+    const XMLElement* ds = stl->FirstChildElement("drawscale");
+    ASSERT_TRUE(ds);
+    for (const char* c : {"x", "y", "z"}) EXPECT_DOUBLE_EQ(ds->DoubleAttribute(c), kS);
+    const Compared cmp = compare_files(d / "in" / "stl.xml", out, 3);
+    // file is the one attribute allowed to change without a factor.
+    for (const auto& p : cmp.tally.problems) EXPECT_NE(p.find("<drawfilestl> file"), std::string::npos) << p;
+    expect_same_particles_scaled(d / "in" / "stl.xml", out, d);
+}
+
+TEST(Scale, EveryNumberOfTheFlumesObeysTheRules) {
+    TempDir d;
+    for (const auto& [name, dim] : std::vector<std::pair<std::string, int>>{
+             {"flume2d_coarse.xml", 2}, {"flat_flume2d_coarse.xml", 2}, {"flume3d_coarse.xml", 3}}) {
+        const Compared c = compare_files(surge::test::example(name), scaled_example(name, d), dim);
+        EXPECT_TRUE(c.tally.problems.empty()) << name << ":\n" << join(c.tally.problems);
+        // The table must have met the case's numbers (a comparison of nothing proves nothing).
+        EXPECT_GE(c.tally.count(Kind::Length), 30) << name;
+        EXPECT_GE(c.tally.count(Kind::Time), 3) << name;
+        EXPECT_NE(c.header.find("S = 20 (" + std::to_string(dim) + "-D case)"), std::string::npos) << c.header;
+        EXPECT_NE(c.header.find("surface tension"), std::string::npos) << c.header;
+        EXPECT_NE(c.header.find("artificial viscosity"), std::string::npos) << c.header;
+    }
+    // The boulder's given mass: x S^2 per unit width in 2-D, x S^3 in 3-D.
+    tinyxml2::XMLDocument a2, a3;
+    ASSERT_EQ(a2.LoadFile((d / "scaled_flume2d_coarse.xml").string().c_str()), tinyxml2::XML_SUCCESS);
+    ASSERT_EQ(a3.LoadFile((d / "scaled_flume3d_coarse.xml").string().c_str()), tinyxml2::XML_SUCCESS);
+    auto massbody = [](const tinyxml2::XMLDocument& doc) {
+        return doc.RootElement()->FirstChildElement("casedef")->FirstChildElement("floatings")
+            ->FirstChildElement("floating")->FirstChildElement("massbody")->DoubleAttribute("value");
+    };
+    EXPECT_NEAR(massbody(a2), 0.2015 * 400, 1e-12 * 80.6);
+    EXPECT_NEAR(massbody(a3), 0.002015 * 8000, 1e-12 * 16.12);
+}
+
+TEST(Scale, HandWrittenCaseObeysTheRulesIn2D) {
+    TempDir d;
+    surge::test::write_file(d / "hand.xml", kHandXml);
+    const auto r = scale(d / "hand.xml", "20", d / "hand_x20.xml");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const Compared c = compare_files(d / "hand.xml", d / "hand_x20.xml", 2);
+    EXPECT_TRUE(c.tally.problems.empty()) << join(c.tally.problems);
+    for (Kind k : {Kind::Length, Kind::Time, Kind::Velocity, Kind::AngVel, Kind::Freq, Kind::Mass, Kind::Inertia,
+                   Kind::DomainLength})
+        EXPECT_GT(c.tally.count(k), 0) << "kind " << static_cast<int>(k) << " not met";
+    // 2-D: massbody x S^2 = 5 x 400, inertia x S^4 = 0.02 x 160000 (spot checks of the table).
+    tinyxml2::XMLDocument doc;
+    ASSERT_EQ(doc.LoadFile((d / "hand_x20.xml").string().c_str()), tinyxml2::XML_SUCCESS);
+    const XMLElement* fl = doc.RootElement()->FirstChildElement("casedef")->FirstChildElement("floatings")
+                               ->FirstChildElement("floating");
+    EXPECT_NEAR(fl->FirstChildElement("massbody")->DoubleAttribute("value"), 2000, 1e-9);
+    EXPECT_NEAR(fl->FirstChildElement("inertia")->DoubleAttribute("y"), 3200, 1e-9);
+    // Laminar viscosity is kept and named as not scaling, in the comment and on stderr.
+    EXPECT_NE(c.header.find("laminar viscosity Visco = 1e-06"), std::string::npos) << c.header;
+    EXPECT_NE(c.header.find("Reynolds"), std::string::npos) << c.header;
+    EXPECT_NE(r.output.find("not scaled:"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("laminar viscosity"), std::string::npos) << r.output;
+}
+
+// ---- 3. bad input -----------------------------------------------------------------------
+
+TEST(Scale, NonPositiveFactorIsAnError) {
+    TempDir d;
+    for (const char* s : {"0", "-2", "nan", "abc"}) {
+        const auto r = scale(surge::test::example("flume2d_coarse.xml"), s, d / "out.xml");
+        EXPECT_NE(r.exit_code, 0) << s;
+        EXPECT_NE(r.output.find("S must be a positive finite number"), std::string::npos) << s << ": " << r.output;
+        EXPECT_FALSE(fs::exists(d / "out.xml"));
+    }
+}
+
+TEST(Scale, MissingFileIsAnError) {
+    TempDir d;
+    const auto r = scale(d / "nothing.xml", "2", d / "out.xml");
+    EXPECT_NE(r.exit_code, 0);
+    EXPECT_NE(r.output.find((d / "nothing.xml").string() + ": file not found"), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(d / "out.xml"));
+}
+
+TEST(Scale, UnknownNumbersAreErrorsNamingFileLineAndElement) {
+    TempDir d;
+    const std::string base = kHandXml;
+    struct Bad {
+        std::string after, insert, element, what, needle;  // needle: marks the offending line
+    };
+    const std::vector<Bad> bads = {
+        // an unknown element with a number
+        {"<mkconfig boundcount=\"240\" fluidcount=\"9\" />", "\n        <wavelength value=\"1.5\" />", "wavelength",
+         "unknown element inside <casedef> carries a number", "<wavelength"},
+        // a number deeper inside an unknown element
+        {"<cflnumber value=\"0.2\" />", "\n            <extra><inner size=\"3\" /></extra>", "inner",
+         "carries a number", "<inner"},
+        // an unknown attribute with a number on a known element
+        {"<massbody value=\"5\"", " radius=\"0.3\"", "massbody", "attribute radius=\"0.3\" carries a number", "radius="},
+        // an unknown parameter key
+        {"<parameter key=\"TimeMax\" value=\"1\" />", "\n            <parameter key=\"WaveLength\" value=\"2\" />",
+         "parameter", "unknown parameter key \"WaveLength\"", "WaveLength"},
+    };
+    for (const Bad& b : bads) {
+        std::string text = base;
+        const auto at = text.find(b.after);
+        ASSERT_NE(at, std::string::npos) << b.after;
+        text.insert(at + b.after.size(), b.insert);
+        const fs::path in = d / "bad.xml";
+        surge::test::write_file(in, text);
+        const auto r = scale(in, "2", d / "out.xml");
+        EXPECT_NE(r.exit_code, 0) << b.element;
+        const auto pos = text.find(b.needle);
+        const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + pos, '\n'));
+        const std::string where = in.string() + ":" + std::to_string(line) + ": <" + b.element + ">: ";
+        EXPECT_NE(r.output.find(where), std::string::npos) << "expected " << where << " in: " << r.output;
+        EXPECT_NE(r.output.find(b.what), std::string::npos) << r.output;
+        EXPECT_FALSE(fs::exists(d / "out.xml")) << b.element;
+    }
+    // A purely textual unknown element or attribute is copied as it is.
+    std::string text = base;
+    text.insert(text.find("<casedef>") + 9, "\n        <note author=\"me\">see the report</note>");
+    surge::test::write_file(d / "ok.xml", text);
+    const auto r = scale(d / "ok.xml", "2", d / "out.xml");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    tinyxml2::XMLDocument doc;
+    ASSERT_EQ(doc.LoadFile((d / "out.xml").string().c_str()), tinyxml2::XML_SUCCESS);
+    const XMLElement* note = doc.RootElement()->FirstChildElement("casedef")->FirstChildElement("note");
+    ASSERT_TRUE(note);
+    EXPECT_STREQ(note->Attribute("author"), "me");
+    EXPECT_STREQ(note->GetText(), "see the report");
+}
