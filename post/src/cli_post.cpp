@@ -1,6 +1,7 @@
 #include "surge/post/cli.hpp"
 
 #include "surge/core/errors.hpp"
+#include "surge/post/breaking.hpp"
 #include "surge/post/compare.hpp"
 #include "surge/post/energy.hpp"
 #include "surge/post/floating.hpp"
@@ -249,6 +250,33 @@ void add_vtk(CLI::App& post) {
     });
 }
 
+void add_breaking(CLI::App& post) {
+    struct Opt {
+        std::string casedir, output;
+        BreakingRequest req;
+    };
+    auto o = std::make_shared<Opt>();
+    auto* cmd = post.add_subcommand(
+        "breaking",
+        "Incipient breaking point of a solitary wave (2-D run): the first time the crest "
+        "particle velocity reaches the crest celerity (kinematic criterion), with the breaker "
+        "height and depth, and the time the front face overhangs as a cross-check");
+    cmd->add_option("CASEDIR", o->casedir, "Case folder run by `surge run`")->required();
+    cmd->add_option("-o,--output", o->output, "JSON report to write (the summary line always goes to standard output)");
+    cmd->add_option("--x-min", o->req.x_min, "Start of the wave region in m (default: piston face + 2 depths)");
+    cmd->add_option("--x-max", o->req.x_max, "End of the wave region in m (default: end of the domain)");
+    cmd->callback([o] {
+        const RunFolder run(o->casedir);
+        const auto r = find_breaking(run, o->req);
+        if (!o->output.empty()) {
+            std::ofstream out(o->output);
+            if (!out) throw RunError(o->output + ": cannot write");
+            write_breaking_json(out, r);
+        }
+        std::cout << breaking_summary(r) << "\n";
+    });
+}
+
 }  // namespace
 
 void add_commands(CLI::App& app) {
@@ -260,6 +288,7 @@ void add_commands(CLI::App& app) {
     add_compare(*post);
     add_energy(*post);
     add_vtk(*post);
+    add_breaking(*post);
 }
 
 }  // namespace surge::post

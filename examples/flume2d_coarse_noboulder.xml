@@ -1,0 +1,132 @@
+<?xml version="1.0" encoding="UTF-8" ?>
+<!-- Founding small flume, 2-D, coarse (dp 2.5 mm), WITHOUT the boulder: flume2d_coarse.xml less
+     the mkbound 20 box and its floating/chrono body, for the breaking point of the solitary wave
+     on the 1:10 slope (`surge post breaking`, docs/waves.md; tests/validation/test_breaking_validation.cpp). -->
+<case>
+    <casedef>
+        <constantsdef>
+            <gravity x="0" y="0" z="-9.81" />
+            <rhop0 value="1000" />
+            <rhopgradient value="2" />
+            <hswl value="0" auto="true" />
+            <gamma value="7" />
+            <speedsystem value="0" auto="true" />
+            <coefsound value="20" />
+            <speedsound value="0" auto="true" />
+            <coefh value="1.2" />
+            <cflnumber value="0.2" />
+        </constantsdef>
+        <mkconfig boundcount="240" fluidcount="9" />
+        <geometry>
+            <definition dp="0.0025" units_comment="metres (m)">
+                <!-- lattice offset by dp/2 so that the real wall surfaces (dp/2 beyond the outer
+                     particles) lie at x = 0, y = 0 and 0.1, z = 0 and on the piston face x = 0.53 -->
+                <pointref x="-0.00125" y="0" z="-0.00125" />
+                <pointmin x="-0.01" y="0" z="-0.01" />
+                <pointmax x="3.01" y="0" z="0.21" />
+            </definition>
+            <commands>
+                <mainlist>
+                    <setshapemode>actual | dp</setshapemode>
+                    <setdrawmode mode="full" />
+                    <!-- flume walls (mkbound 0): bed and end walls -->
+                    <setmkbound mk="0" />
+                    <drawbox>
+                        <boxfill>bottom | left | right</boxfill>
+                        <point x="-0.00125" y="-1" z="-0.00125" />
+                        <size x="3.0025" y="2" z="0.2025" />
+                    </drawbox>
+                    <!-- 1:10 slope (mkbound 1) from x = 1.65 m over 1.32 m, flat to the end wall -->
+                    <setmkbound mk="1" />
+                    <setdrawmode mode="face" />
+                    <drawprism mask="1">
+                        <point x="1.6375" y="-1" z="-0.00125" />
+                        <point x="2.97" y="-1" z="0.132" />
+                        <point x="3.00125" y="-1" z="0.132" />
+                        <point x="3.00125" y="-1" z="-0.00125" />
+                        <point x="1.6375" y="1" z="-0.00125" />
+                        <point x="2.97" y="1" z="0.132" />
+                        <point x="3.00125" y="1" z="0.132" />
+                        <point x="3.00125" y="1" z="-0.00125" />
+                    </drawprism>
+                    <setdrawmode mode="full" />
+                    <!-- piston (mkbound 10): its face (real surface) at x = 0.53 m -->
+                    <setmkbound mk="10" />
+                    <drawbox>
+                        <boxfill>solid</boxfill>
+                        <point x="0.52125" y="-1" z="0.00125" />
+                        <size x="0.0075" y="2" z="0.2" />
+                    </drawbox>
+                    <!-- still water 0.05 m deep in front of the piston -->
+                    <setmkfluid mk="0" />
+                    <fillbox x="1.0" y="0.0" z="0.02">
+                        <modefill>void</modefill>
+                        <point x="0.53" y="-1" z="0" />
+                        <size x="2.5" y="2" z="0.05" />
+                    </fillbox>
+                    <shapeout file="" />
+                </mainlist>
+            </commands>
+        </geometry>
+        <properties>
+            <links>
+                <link mkbound="0,1" property="pmma" />
+            </links>
+            <property name="pmma" Kfric="0.6" Restitution_Coefficient="0.3" />
+        </properties>
+        <motion>
+            <objreal ref="10">
+                <begin mov="1" start="0" />
+                <mvnull id="1" />
+            </objreal>
+        </motion>
+    </casedef>
+    <execution>
+        <special>
+            <wavepaddles>
+                <piston_solitary>
+                    <mkbound value="10" />
+                    <theory value="2" comment="Boussinesq (Goring 1978)" />
+                    <start value="0" />
+                    <depth value="0.05" />
+                    <pistondir x="1" y="0" z="0" />
+                    <durationcoef value="1" />
+                    <waveheight value="0.025" />
+                </piston_solitary>
+            </wavepaddles>
+            <gauges>
+                <default>
+                    <computedt value="0.001" />
+                </default>
+                <swl name="x1.03">
+                    <pointdp coefdp="0.5" />
+                    <point0 x="1.03" y="0.0" z="0" />
+                    <point2 x="1.03" y="0.0" z="0.12" />
+                </swl>
+            </gauges>
+        </special>
+        <parameters>
+            <parameter key="StepAlgorithm" value="2" />
+            <parameter key="Kernel" value="2" />
+            <parameter key="ViscoTreatment" value="1" />
+            <parameter key="Visco" value="0.025" />
+            <parameter key="ViscoBoundFactor" value="1" />
+            <parameter key="DensityDT" value="3" />
+            <parameter key="DensityDTvalue" value="0.1" />
+            <parameter key="Boundary" value="2" />
+            <parameter key="SlipMode" value="1" />
+            <parameter key="Shifting" value="0" />
+            <parameter key="RigidAlgorithm" value="3" />
+            <parameter key="FtPause" value="0.0" />
+            <parameter key="CoefDtMin" value="0.05" />
+            <parameter key="DtIni" value="0" />
+            <parameter key="DtMin" value="0" />
+            <parameter key="DtFixed" value="0" />
+            <parameter key="TimeMax" value="6.0" />
+            <parameter key="TimeOut" value="0.01" />
+            <parameter key="RhopOutMin" value="700" />
+            <parameter key="RhopOutMax" value="1300" />
+            <parameter key="PartsOutMax" value="1" />
+        </parameters>
+    </execution>
+</case>

@@ -1,0 +1,49 @@
+// Issue 7: the incipient breaking point of the founding flume's solitary wave (H = 0.025 m
+// on h = 0.05 m, H/h = 0.5) on its 1:10 slope, without the boulder
+// (examples/flume2d_coarse_noboulder.xml, dp 2.5 mm), by `surge post breaking`.
+//
+// The wave must break on the slope, between its toe (x = 1.65 m) and the still-water
+// shoreline (x = 2.15 m): it cannot break on the flat bed (H/h = 0.5 is below the
+// solitary-wave limit 0.78, and on the flat the crest velocity stays near c H/(h + H) = c/3),
+// and a solitary wave on a 1:10 slope plunges before the shoreline (Grilli, Svendsen &
+// Subramanya 1997: slope parameter S0 = 1.521 s / sqrt(H/h) = 0.215 > 0.025, plunging, at
+// h_b/h ~ 0.3-0.5 for these slopes, i.e. ~0.15-0.25 m before the shoreline).
+//
+// Label `validation`: the run is 3.5 s of 18 844 particles, ~60 000 steps (1.1e9
+// particle-steps, 11 min at one thread on the shared machine, 2026-12-13). Set
+// SURGE_BREAKING_CASE=DIR to analyse an existing run of that example (`surge gencase
+// examples/flume2d_coarse_noboulder.xml DIR && surge run DIR --tmax 3.5 --no-vtk`).
+// Measured (one thread, 2026-12-13): X_b = 2.105 m, t_b = 2.255 s, H_b = 0.0178 m,
+// h_b = 0.005 m; no overhang resolved near t_b (first at x = 2.40 m, t = 3.15 s, in the swash).
+#include "solitary_wave_check.hpp"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <cstdlib>
+#include <fstream>
+
+using namespace surge;
+namespace fs = std::filesystem;
+
+TEST(BreakingValidation, SolitaryWaveBreaksOnTheSlopeBeforeTheShoreline) {
+    test::TempDir dir;
+    fs::path c;
+    if (const char* reuse = std::getenv("SURGE_BREAKING_CASE"); reuse && *reuse)
+        c = reuse;
+    else
+        c = test::gencase_and_run(dir.path(), "flume2d_coarse_noboulder.xml", "--tmax 3.5 --threads 2");
+    const fs::path json = dir.path() / "breaking.json";
+    const auto r = test::run_surge("post breaking '" + c.string() + "' -o '" + json.string() + "'");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    std::cout << r.output;
+    std::ifstream in(json);
+    const auto j = nlohmann::json::parse(in);
+    const double xb = j["xb"].get<double>();
+    RecordProperty("xb_m", std::to_string(xb));
+    RecordProperty("tb_s", std::to_string(j["tb"].get<double>()));
+    EXPECT_GT(xb, 1.65) << "breaking before the toe of the slope";
+    EXPECT_LT(xb, 2.15) << "breaking beyond the still-water shoreline";
+    // The still-water level is the 0.05 m filled (the first part's column tops).
+    EXPECT_NEAR(j["still_water_level"].get<double>(), 0.05, 0.0025 / 2);
+}
