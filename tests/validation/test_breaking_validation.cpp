@@ -20,6 +20,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
 
@@ -46,4 +47,48 @@ TEST(BreakingValidation, SolitaryWaveBreaksOnTheSlopeBeforeTheShoreline) {
     EXPECT_LT(xb, 2.15) << "breaking beyond the still-water shoreline";
     // The still-water level is the 0.05 m filled (the first part's column tops).
     EXPECT_NEAR(j["still_water_level"].get<double>(), 0.05, 0.0025 / 2);
+}
+
+// Issue 7, acceptance 2, second half: the same flume scaled up 20 times by `surge scale`
+// (dp 0.05 m, the same relative resolution) breaks at X_b'/20 within 5 % of the small
+// flume's X_b. Froude similarity makes the discrete problem itself similar (lengths x S,
+// times x sqrt S, the artificial viscosity alpha h c0 / 8 x S^1.5 as Froude asks), so only
+// the detection's sampling (TimeOut x sqrt S: the same outputs) and round-off separate the
+// two. SURGE_BREAKING_CASE and SURGE_BREAKING_CASE_S20 analyse existing runs (the large one:
+// `surge scale examples/flume2d_coarse_noboulder.xml 20 -o big.xml && surge gencase big.xml
+// DIR && surge run DIR --tmax 15.652475842 --no-vtk`). Measured 2026-12-13: X_b = 2.1050 m,
+// X_b'/20 = 2.1114 m (+0.30 %), t_b = 2.2548 s, t_b'/sqrt 20 = 2.2717 s.
+TEST(BreakingValidation, TwentyTimesLargerFlumeBreaksAtTwentyTimesTheDistance) {
+    const double S = 20;
+    test::TempDir dir;
+    auto xb_of = [&](const fs::path& c, const char* name) {
+        const fs::path json = dir.path() / (std::string(name) + ".json");
+        const auto r = test::run_surge("post breaking '" + c.string() + "' -o '" + json.string() + "'");
+        EXPECT_EQ(r.exit_code, 0) << r.output;
+        std::cout << name << ": " << r.output;
+        std::ifstream in(json);
+        return nlohmann::json::parse(in)["xb"].get<double>();
+    };
+    fs::path small, big;
+    if (const char* reuse = std::getenv("SURGE_BREAKING_CASE"); reuse && *reuse)
+        small = reuse;
+    else
+        small = test::gencase_and_run(dir.path(), "flume2d_coarse_noboulder.xml", "--tmax 3.5 --threads 2");
+    if (const char* reuse = std::getenv("SURGE_BREAKING_CASE_S20"); reuse && *reuse) {
+        big = reuse;
+    } else {
+        const fs::path xml = dir.path() / "big.xml";
+        auto r = test::run_surge("scale '" + test::example("flume2d_coarse_noboulder.xml").string() + "' 20 -o '" +
+                                 xml.string() + "'");
+        ASSERT_EQ(r.exit_code, 0) << r.output;
+        big = dir.path() / "big";
+        r = test::run_surge("gencase '" + xml.string() + "' '" + big.string() + "' --quiet");
+        ASSERT_EQ(r.exit_code, 0) << r.output;
+        r = test::run_surge("run '" + big.string() + "' --no-vtk --threads 2 --tmax " + std::to_string(3.5 * std::sqrt(S)));
+        ASSERT_EQ(r.exit_code, 0) << r.output;
+    }
+    const double xb = xb_of(small, "scale 1"), xb20 = xb_of(big, "scale 20");
+    RecordProperty("xb_m", std::to_string(xb));
+    RecordProperty("xb20_over_20_m", std::to_string(xb20 / S));
+    EXPECT_NEAR(xb20 / S, xb, 0.05 * xb);
 }
