@@ -6,8 +6,8 @@
 // shoreline (x = 2.15 m): it cannot break on the flat bed (H/h = 0.5 is below the
 // solitary-wave limit 0.78, and on the flat the crest velocity stays near c H/(h + H) = c/3),
 // and a solitary wave on a 1:10 slope plunges before the shoreline (Grilli, Svendsen &
-// Subramanya 1997: slope parameter S0 = 1.521 s / sqrt(H/h) = 0.215 > 0.025, plunging, at
-// h_b/h ~ 0.3-0.5 for these slopes, i.e. ~0.15-0.25 m before the shoreline).
+// Subramanya 1997: slope parameter S0 = 1.521 s / sqrt(H/h) = 0.215, in their plunging
+// range); beyond the still-water shoreline the water is run-up, not a breaking wave.
 //
 // Label `validation`: the run is 3.5 s of 18 844 particles, ~60 000 steps (1.1e9
 // particle-steps, 11 min at one thread on the shared machine, 2026-12-13). Set
