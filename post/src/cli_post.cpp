@@ -36,6 +36,32 @@ std::vector<std::string> split_commas(const std::string& s) {
     return out;
 }
 
+// The output file of a tool, opened for writing (RunError naming it when it cannot be).
+std::ofstream open_output(const std::string& path) {
+    std::ofstream out(path);
+    if (!out) throw RunError(path + ": cannot write");
+    return out;
+}
+
+// A tool's table: to standard output when `output` is empty, else to that file, and then a
+// line on stderr saying what went where ("surge post TOOL: WHAT written to FILE").
+template <class Write>
+void write_table(const std::string& output, const char* tool, const std::string& what, Write write) {
+    if (output.empty()) {
+        write(std::cout);
+        return;
+    }
+    std::ofstream out = open_output(output);
+    write(out);
+    std::cerr << "surge post " << tool << ": " << what << " written to " << output << "\n";
+}
+
+void write_series(const Series& s, const std::string& output, const char* tool) {
+    write_table(output, tool,
+                std::to_string(s.times.size()) + " times x " + std::to_string(s.columns.size()) + " columns",
+                [&](std::ostream& os) { write_csv(os, s); });
+}
+
 void run_gauges(const GaugesOptions& o) {
     RunFolder run(o.casedir);
     Series s;
@@ -47,15 +73,7 @@ void run_gauges(const GaugesOptions& o) {
             throw InputError("--vars", 0, "", "point variables need --points FILE");
         s = elevation_series(run, ElevationRequest{o.xs, o.y, o.dz});
     }
-    if (o.output.empty()) {
-        write_csv(std::cout, s);
-        return;
-    }
-    std::ofstream out(o.output);
-    if (!out) throw RunError(o.output + ": cannot write");
-    write_csv(out, s);
-    std::cerr << "surge post gauges: " << s.times.size() << " times x " << s.columns.size()
-              << " columns written to " << o.output << "\n";
+    write_series(s, o.output, "gauges");
 }
 
 void add_gauges(CLI::App& post) {
@@ -76,18 +94,6 @@ void add_gauges(CLI::App& post) {
             throw CLI::ValidationError("gauges", "give --x X (elevation) or --points FILE (probes)");
         run_gauges(*o);
     });
-}
-
-void write_series(const Series& s, const std::string& output, const char* tool) {
-    if (output.empty()) {
-        write_csv(std::cout, s);
-        return;
-    }
-    std::ofstream out(output);
-    if (!out) throw RunError(output + ": cannot write");
-    write_csv(out, s);
-    std::cerr << "surge post " << tool << ": " << s.times.size() << " times x "
-              << s.columns.size() << " columns written to " << output << "\n";
 }
 
 void add_paddle(CLI::App& post) {
@@ -122,14 +128,8 @@ void add_floating(CLI::App& post) {
     cmd->add_option("-o,--output", o->output, "CSV file to write (default: standard output)");
     cmd->callback([o] {
         const auto s = summarize_floating(o->casedir);
-        if (o->output.empty()) {
-            write_floating_summary(std::cout, s);
-            return;
-        }
-        std::ofstream out(o->output);
-        if (!out) throw RunError(o->output + ": cannot write");
-        write_floating_summary(out, s);
-        std::cerr << "surge post floating: " << s.size() << " bodies written to " << o->output << "\n";
+        write_table(o->output, "floating", std::to_string(s.size()) + " bodies",
+                    [&](std::ostream& os) { write_floating_summary(os, s); });
     });
 }
 
@@ -159,8 +159,7 @@ void add_compare(CLI::App& post) {
         const Align align = o->align == "peak" ? Align::Peak : Align::None;
         const auto r = compare_series(sim, exp, align);
         if (!o->output.empty()) {
-            std::ofstream out(o->output);
-            if (!out) throw RunError(o->output + ": cannot write");
+            std::ofstream out = open_output(o->output);
             write_compare_json(out, sim, exp, align, r);
         }
         std::cout << compare_summary(r) << "\n";
@@ -182,14 +181,8 @@ void add_energy(CLI::App& post) {
     cmd->callback([o] {
         const RunFolder run(o->casedir);
         const auto rows = energy_series(run);
-        if (o->output.empty()) {
-            write_energy_csv(std::cout, rows, run.config().dim);
-            return;
-        }
-        std::ofstream out(o->output);
-        if (!out) throw RunError(o->output + ": cannot write");
-        write_energy_csv(out, rows, run.config().dim);
-        std::cerr << "surge post energy: " << rows.size() << " times written to " << o->output << "\n";
+        write_table(o->output, "energy", std::to_string(rows.size()) + " times",
+                    [&](std::ostream& os) { write_energy_csv(os, rows, run.config().dim); });
     });
 }
 
@@ -269,8 +262,7 @@ void add_breaking(CLI::App& post) {
         const RunFolder run(o->casedir);
         const auto r = find_breaking(run, o->req);
         if (!o->output.empty()) {
-            std::ofstream out(o->output);
-            if (!out) throw RunError(o->output + ": cannot write");
+            std::ofstream out = open_output(o->output);
             write_breaking_json(out, r);
         }
         std::cout << breaking_summary(r) << "\n";
