@@ -3,7 +3,9 @@
 
 #include "surge/campaign/case_xml.hpp"
 #include "surge/campaign/subprocess.hpp"
+#include "surge/core/clock.hpp"
 #include "surge/core/errors.hpp"
+#include "surge/core/staging.hpp"
 
 #include <nlohmann/json.hpp>
 #include <unistd.h>
@@ -21,30 +23,12 @@ using nlohmann::json;
 
 namespace {
 
-std::string utc_now() {
-    std::time_t t = std::time(nullptr);
-    std::tm tm{};
-    gmtime_r(&t, &tm);
-    char buf[32];
-    std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
-    return buf;
-}
-
 std::string read_text(const fs::path& p) {
     std::ifstream in(p, std::ios::binary);
     if (!in) throw RunError(p.string() + ": cannot read");
     std::ostringstream ss;
     ss << in.rdbuf();
     return ss.str();
-}
-
-void write_text(const fs::path& p, const std::string& text) {
-    const fs::path tmp = p.string() + ".tmp";
-    {
-        std::ofstream out(tmp, std::ios::binary);
-        if (!out || !(out << text) || !(out.flush())) throw RunError(p.string() + ": cannot write");
-    }
-    fs::rename(tmp, p);  // atomic: a reader never sees half a marker
 }
 
 json read_json(const fs::path& p) {
@@ -258,7 +242,7 @@ void run_boulder(const Study& s, const fs::path& outdir, const CaseSpec& c, int 
     r["displacement_over_S"] = displacement / c.scale;
     r["mode"] = mode;
     r["wall_time"] = summary.value("wall_seconds", 0.0);
-    write_text(dir / "result.json", r.dump(2) + "\n");
+    write_text_atomic(dir / "result.json", r.dump(2) + "\n");
     std::cout << "campaign: displacement " << format_number(displacement) << " m (" << mode << ")" << std::endl;
 }
 
@@ -316,19 +300,19 @@ int run_case(const Study& s, const fs::path& outdir, const CaseSpec& c, int thre
     fs::remove(dir / kFailed, ec);
     char host[256] = "?";
     gethostname(host, sizeof host - 1);
-    write_text(dir / kRunning, json{{"host", host}, {"pid", static_cast<long>(getpid())}, {"started_utc", utc_now()}}.dump() + "\n");
+    write_text_atomic(dir / kRunning, json{{"host", host}, {"pid", static_cast<long>(getpid())}, {"started_utc", utc_now()}}.dump() + "\n");
     std::cout << "campaign: case " << c.id << " of study " << s.name << " (" << s.file.string() << "), "
               << threads << " threads, started " << utc_now() << std::endl;
     try {
         if (c.kind == CaseSpec::Kind::Breaking) run_breaking(s, outdir, c, threads);
         else run_boulder(s, outdir, c, threads);
         // Last: DONE says everything above finished and checked out.
-        write_text(dir / kDone, json{{"fingerprint", case_fingerprint(s, c)}, {"finished_utc", utc_now()}}.dump() + "\n");
+        write_text_atomic(dir / kDone, json{{"fingerprint", case_fingerprint(s, c)}, {"finished_utc", utc_now()}}.dump() + "\n");
         fs::remove(dir / kRunning, ec);
         std::cout << "campaign: case " << c.id << " done " << utc_now() << std::endl;
         return 0;
     } catch (const std::exception& e) {
-        write_text(dir / kFailed, std::string(e.what()) + "\n");
+        write_text_atomic(dir / kFailed, std::string(e.what()) + "\n");
         fs::remove(dir / kRunning, ec);
         std::cout << "campaign: case " << c.id << " failed: " << e.what() << std::endl;
         return 1;

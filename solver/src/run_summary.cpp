@@ -15,15 +15,6 @@ std::size_t peak_rss_bytes() {
     return static_cast<std::size_t>(ru.ru_maxrss) * 1024u;  // Linux reports KiB
 }
 
-std::string utc_now() {
-    std::time_t t = std::time(nullptr);
-    std::tm tm{};
-    gmtime_r(&t, &tm);
-    char buf[32];
-    std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
-    return buf;
-}
-
 void RunSummary::derive() {
     if (wall_seconds > 0) {
         particle_steps_per_second =

@@ -2,6 +2,8 @@
 // (particle-steps per second = N * steps / wall seconds; pair interactions per second).
 #pragma once
 
+#include "surge/core/clock.hpp"
+
 #include <cstdint>
 #include <filesystem>
 #include <string>
@@ -42,6 +44,6 @@ struct RunSummary {
 };
 
 std::size_t peak_rss_bytes();   // getrusage(RUSAGE_SELF).ru_maxrss
-std::string utc_now();          // 2026-12-13T09:15:26Z
+using surge::utc_now;           // core/clock.hpp
 
 }  // namespace surge::solver
