@@ -67,6 +67,7 @@ void read_parameters(CaseXml& x, const Elem* e, CaseModel& m) {
         else if (key == "Shifting") p.shifting = integer();
         else if (key == "RigidAlgorithm") p.rigid_algorithm = integer();
         else if (key == "FtPause") p.ft_pause = num();
+        else if (key == "FtWallPressure") p.ft_wall_pressure = integer();
         else if (key == "CoefDtMin") p.coef_dt_min = num();
         else if (key == "DtIni") p.dt_ini = num();
         else if (key == "DtMin") p.dt_min = num();
@@ -86,6 +87,7 @@ void read_parameters(CaseXml& x, const Elem* e, CaseModel& m) {
         if (key == "Kernel") check(p.kernel == 1 || p.kernel == 2, "1 (cubic spline) or 2 (Wendland)");
         if (key == "ViscoTreatment") check(p.visco_treatment >= 1 && p.visco_treatment <= 3, "1, 2 or 3");
         if (key == "DensityDT") check(p.density_dt >= 0 && p.density_dt <= 3, "0, 1, 2 or 3");
+        if (key == "FtWallPressure") check(p.ft_wall_pressure == 0 || p.ft_wall_pressure == 1, "0 (fluid pressure only) or 1 (water pressure where a body meets a wall)");
         if (key == "Boundary") check(p.boundary == 1 || p.boundary == 2, "1 (DBC) or 2 (mDBC)");
         if (key == "TimeMax") check(p.time_max > 0, "positive");
         if (key == "TimeOut") check(p.time_out > 0, "positive");

@@ -212,7 +212,7 @@ const Rule& case_rules() {
 // Parameter keys by what their value is (execution/parameters, as read_execution.cpp).
 const std::set<std::string> kParamNone = {"StepAlgorithm", "VerletSteps", "Kernel", "ViscoTreatment",
                                           "ViscoBoundFactor", "DensityDT", "DensityDTvalue", "Boundary",
-                                          "SlipMode", "Shifting", "RigidAlgorithm", "CoefDtMin",
+                                          "SlipMode", "Shifting", "RigidAlgorithm", "FtWallPressure", "CoefDtMin",
                                           "RhopOutMin", "RhopOutMax", "PartsOutMax"};
 const std::set<std::string> kParamTime = {"FtPause", "DtIni", "DtMin", "DtFixed", "TimeMax", "TimeOut"};
 // Read by gencase with a warning and never used by Surge: copied as written, listed in the notes.

@@ -43,10 +43,10 @@ void Wcsph<D>::floating_step(double h, bool predictor) {
     }
     if (kernel_ == 2)
         floating_fluid_forces<D>(WendlandKernel<D>(ph_.h), ph_, grid_, pv, p_.type.data(), p_.mk.data(),
-                                 nbound_, *floating_, plane_y_, facc_, fforce_, ftorque_);
+                                 nbound_, *floating_, plane_y_, wall_pressure_, facc_, fforce_, ftorque_);
     else
         floating_fluid_forces<D>(CubicSplineKernel<D>(ph_.h), ph_, grid_, pv, p_.type.data(), p_.mk.data(),
-                                 nbound_, *floating_, plane_y_, facc_, fforce_, ftorque_);
+                                 nbound_, *floating_, plane_y_, wall_pressure_, facc_, fforce_, ftorque_);
     floating_->advance(time_, h, fforce_, ftorque_);
 }
 

@@ -124,6 +124,7 @@ Wcsph<D>::Wcsph(const CaseModel& model) {
         throw RunError("execution/parameters Boundary=" + std::to_string(par.boundary) +
                        " (expected 1 DBC or 2 mDBC)");
     mdbc_ = par.boundary == 2;
+    wall_pressure_ = par.ft_wall_pressure != 0;
     // SlipMode 2 and 3 (mDBC with the wall velocity mirrored from the ghost node) are not
     // supported: a trial of 3 blew up next to a boulder resting on the slope (docs/decisions.md).
     if (par.slip_mode != 1)

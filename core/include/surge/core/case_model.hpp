@@ -86,6 +86,7 @@ struct Parameters {
     int shifting = 0;
     int rigid_algorithm = 1;    // 1 SPH, 2 DEM, 3 with contact (ODE here)
     double ft_pause = 0;
+    int ft_wall_pressure = 1;   // 1: water pressure where a body meets a wall (wall_pressure.hpp), 0: fluid only
     double coef_dt_min = 0.05;
     double dt_ini = 0;          // 0: h/c0 (auto)
     double dt_min = 0;          // 0: coef_dt_min*h/c0 (auto)

@@ -17,6 +17,7 @@
 
 #include "surge/solver/floating_system.hpp"
 #include "surge/solver/interaction.hpp"
+#include "surge/solver/wall_pressure.hpp"
 
 #include <vector>
 
@@ -46,11 +47,12 @@ inline VecN<D, float> floating_particle_acceleration(const Kernel& kern, const P
 
 // Force and torque (3-D vectors, case axes; 2-D: y = plane_y) on every body of `sys`.
 // `nb`: boundary particles come first; type/mk/pos are the solver's sorted arrays.
+// `wall_pressure`: add the water pressure where a body meets a wall (wall_pressure.hpp).
 template <int D, class Kernel>
 void floating_fluid_forces(const Kernel& kern, const Physics<D>& ph, const NeighbourGrid<D>& grid,
                            const ParticleView<D>& pv, const ParticleType* type,
                            const std::uint16_t* mk, std::size_t nb, const FloatingSystem& sys,
-                           double plane_y, std::vector<VecN<D, float>>& acc,
+                           double plane_y, bool wall_pressure, std::vector<VecN<D, float>>& acc,
                            std::vector<Vec3>& force, std::vector<Vec3>& torque) {
     // The wall side of the pair: boundary viscosity, as the fluid sees this particle.
     Physics<D> pw = ph;
@@ -63,10 +65,19 @@ void floating_fluid_forces(const Kernel& kern, const Physics<D>& ph, const Neigh
         acc[i] = art ? floating_particle_acceleration<D, Kernel, true>(kern, pw, grid, pv, std::uint32_t(i))
                      : floating_particle_acceleration<D, Kernel, false>(kern, pw, grid, pv, std::uint32_t(i));
     }
-    force.assign(sys.size(), Vec3::Zero());
-    torque.assign(sys.size(), Vec3::Zero());
     std::vector<Vec3> centers(sys.size());
     for (std::size_t b = 0; b < sys.size(); ++b) centers[b] = sys.center(int(b));
+    if (wall_pressure) {
+        std::vector<int> body(nb, -1);
+        for (std::size_t i = 0; i < nb; ++i)
+            if (type[i] == ParticleType::Floating) body[i] = sys.body_of_mk(mk[i]);
+        std::vector<VecN<D, double>> rc(sys.size());
+        for (std::size_t b = 0; b < sys.size(); ++b)
+            for (int k = 0; k < D; ++k) rc[b][k] = centers[b][axis_of<D>(k)];
+        add_wall_pressures<D>(kern, ph, grid, pv, type, body, rc, acc);
+    }
+    force.assign(sys.size(), Vec3::Zero());
+    torque.assign(sys.size(), Vec3::Zero());
     const double mk_mass = ph.mass_bound;
     for (std::size_t i = 0; i < nb; ++i) {  // serial, particle order: deterministic
         if (type[i] != ParticleType::Floating) continue;

@@ -89,6 +89,7 @@ private:
     int step_algorithm_ = 2;
     int verlet_steps_ = 40;
     bool mdbc_ = false;
+    bool wall_pressure_ = true;   // FtWallPressure (wall_pressure.hpp)
     double cfl_ = 0.2, dt_min_ = 0, dt_fixed_ = 0, dt_ini_ = 0;
     double parts_out_max_ = 1;
     float rho_out_min_ = 700, rho_out_max_ = 1300;
