@@ -138,6 +138,22 @@ TEST(GencaseReader, UnknownParameterKeyIsAnError) {
     }
 }
 
+TEST(GencaseReader, FtWallPressureIsReadAndChecked) {
+    surge::test::TempDir d;
+    EXPECT_EQ(gen(d, tank("", "")).parameters.ft_wall_pressure, 1);   // default: on
+    surge::test::TempDir d0;
+    const auto m = gen(d0, tank("", R"(<parameters><parameter key="FtWallPressure" value="0" /></parameters>)"));
+    EXPECT_EQ(m.parameters.ft_wall_pressure, 0);
+    surge::test::TempDir d2;
+    try {
+        gen(d2, tank("", R"(<parameters><parameter key="FtWallPressure" value="2" /></parameters>)"));
+        FAIL() << "no error";
+    } catch (const surge::InputError& e) {
+        EXPECT_EQ(e.element(), "parameter");
+        EXPECT_NE(std::string(e.what()).find("FtWallPressure must be 0"), std::string::npos) << e.what();
+    }
+}
+
 TEST(GencaseReader, DefaultLayersCoverTheKernelSupport) {
     // coefh 1.2 in 2-D: h = 1.2 sqrt(2) dp = 1.697 dp, 2h = 3.39 dp -> 4 layers; the walls
     // reach 3 dp beyond x = 0.
