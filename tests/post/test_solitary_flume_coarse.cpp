@@ -27,7 +27,6 @@
 
 #include <gtest/gtest.h>
 
-#include <cstdlib>
 #include <map>
 
 using namespace surge;
@@ -39,14 +38,11 @@ namespace fs = std::filesystem;
 // (made with `surge gencase examples/flat_flume2d_coarse.xml DIR && surge run DIR`).
 TEST(CoarseFlume, SolitaryWaveAndPostGaugesOnOneRun) {
     test::TempDir dir;
-    const char* reuse = std::getenv("SURGE_FLAT_FLUME_COARSE_CASE");
-    const fs::path casedir = reuse && *reuse ? fs::path(reuse)
-                                           : test::gencase_and_run(dir.path(), "flat_flume2d_coarse.xml", "--threads 2");
+    const fs::path casedir = test::reused_or_new_run("SURGE_FLAT_FLUME_COARSE_CASE", dir.path(),
+                                                     "flat_flume2d_coarse.xml", "--threads 2");
     // Acceptance 2 (coarse variant).
     const test::SolitaryResult r = test::analyse_flat_flume(casedir);
-    RecordProperty("crest_error_pct", std::to_string(100 * r.crest_error));
-    RecordProperty("celerity_error_pct", std::to_string(100 * r.celerity_error));
-    RecordProperty("profile_rms_pct", std::to_string(100 * r.rms_over_H));
+    test::record_solitary(r);
     EXPECT_LT(r.crest_error, 0.12);
     EXPECT_LT(r.celerity_error, 0.04);
     EXPECT_LT(r.rms_over_H, 0.12);

@@ -21,6 +21,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -147,6 +148,22 @@ inline std::filesystem::path gencase_and_run(const std::filesystem::path& dir,
     const auto tail = r.output.size() > 600 ? r.output.substr(r.output.size() - 600) : r.output;
     std::cout << tail << "\n";
     return c;
+}
+
+// The finished run named by the environment variable `env` (to analyse an existing run), or
+// else a fresh gencase + run of the example into `dir`.
+inline std::filesystem::path reused_or_new_run(const char* env, const std::filesystem::path& dir,
+                                               const std::string& example_xml,
+                                               const std::string& run_args) {
+    const char* reuse = std::getenv(env);
+    return reuse && *reuse ? std::filesystem::path(reuse) : gencase_and_run(dir, example_xml, run_args);
+}
+
+// The three figures of a flat-flume analysis as test properties (in the ctest XML).
+inline void record_solitary(const SolitaryResult& r) {
+    ::testing::Test::RecordProperty("crest_error_pct", std::to_string(100 * r.crest_error));
+    ::testing::Test::RecordProperty("celerity_error_pct", std::to_string(100 * r.celerity_error));
+    ::testing::Test::RecordProperty("profile_rms_pct", std::to_string(100 * r.rms_over_H));
 }
 
 }  // namespace surge::test

@@ -7,7 +7,6 @@
 
 #include <gtest/gtest.h>
 
-#include <cstdlib>
 
 using namespace surge;
 
@@ -15,14 +14,9 @@ TEST(SolitaryFlumeValidation, FineFlatFlumeMatchesBoussinesqSolitaryWave) {
     // SURGE_FLAT_FLUME_CASE=DIR analyses a finished run of examples/flat_flume2d.xml (made with
     // `surge gencase examples/flat_flume2d.xml DIR && surge run DIR`, ~15 min on 2 cores).
     test::TempDir d;
-    const char* reuse = std::getenv("SURGE_FLAT_FLUME_CASE");
-    const std::filesystem::path c = reuse && *reuse
-                                        ? std::filesystem::path(reuse)
-                                        : test::gencase_and_run(d.path(), "flat_flume2d.xml", "");
+    const auto c = test::reused_or_new_run("SURGE_FLAT_FLUME_CASE", d.path(), "flat_flume2d.xml", "");
     const test::SolitaryResult r = test::analyse_flat_flume(c);
-    RecordProperty("crest_error_pct", std::to_string(100 * r.crest_error));
-    RecordProperty("celerity_error_pct", std::to_string(100 * r.celerity_error));
-    RecordProperty("profile_rms_pct", std::to_string(100 * r.rms_over_H));
+    test::record_solitary(r);
     EXPECT_LT(r.crest_error, 0.03);
     EXPECT_LT(r.celerity_error, 0.02);
     EXPECT_LT(r.rms_over_H, 0.05);
