@@ -67,10 +67,10 @@ void floating_fluid_forces(const Kernel& kern, const Physics<D>& ph, const Neigh
     }
     std::vector<Vec3> centers(sys.size());
     for (std::size_t b = 0; b < sys.size(); ++b) centers[b] = sys.center(int(b));
+    std::vector<int> body(nb, -1);   // the body of each boundary particle, −1 for walls
+    for (std::size_t i = 0; i < nb; ++i)
+        if (type[i] == ParticleType::Floating) body[i] = sys.body_of_mk(mk[i]);
     if (wall_pressure) {
-        std::vector<int> body(nb, -1);
-        for (std::size_t i = 0; i < nb; ++i)
-            if (type[i] == ParticleType::Floating) body[i] = sys.body_of_mk(mk[i]);
         std::vector<VecN<D, double>> rc(sys.size());
         for (std::size_t b = 0; b < sys.size(); ++b)
             for (int k = 0; k < D; ++k) rc[b][k] = centers[b][axis_of<D>(k)];
@@ -80,8 +80,7 @@ void floating_fluid_forces(const Kernel& kern, const Physics<D>& ph, const Neigh
     torque.assign(sys.size(), Vec3::Zero());
     const double mk_mass = ph.mass_bound;
     for (std::size_t i = 0; i < nb; ++i) {  // serial, particle order: deterministic
-        if (type[i] != ParticleType::Floating) continue;
-        const int b = sys.body_of_mk(mk[i]);
+        const int b = body[i];
         if (b < 0) continue;
         Vec3 r(0, plane_y, 0), f(0, 0, 0);
         for (int k = 0; k < D; ++k) {
