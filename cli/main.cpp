@@ -6,7 +6,7 @@
 #include "surge/core/errors.hpp"
 #include "surge/gencase/cli.hpp"
 #include "surge/post/cli.hpp"
-#include "surge/solver/cli.hpp"
+#include "surge/solver/run/cli.hpp"
 
 #include <CLI/CLI.hpp>
 

@@ -1,5 +1,5 @@
 # surge_solver: the WCSPH solver, bodies (ODE), output and restart.
-file(GLOB SURGE_SOLVER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+file(GLOB_RECURSE SURGE_SOLVER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(surge_solver STATIC ${SURGE_SOLVER_SOURCES})
 target_include_directories(surge_solver PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(surge_solver PUBLIC surge_core OpenMP::OpenMP_CXX PkgConfig::ODE

@@ -1,7 +1,7 @@
 #include "surge/post/body_surfaces.hpp"
 
 #include "surge/core/errors.hpp"
-#include "surge/solver/floating_geometry.hpp"
+#include "surge/solver/bodies/floating_geometry.hpp"
 
 #include <Eigen/Dense>
 

@@ -3,7 +3,7 @@
 #include "surge/post/breaking.hpp"
 
 #include "surge/core/errors.hpp"
-#include "surge/solver/motion.hpp"
+#include "surge/solver/waves/motion.hpp"
 
 #include <nlohmann/json.hpp>
 

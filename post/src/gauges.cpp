@@ -1,7 +1,7 @@
 #include "surge/post/gauges.hpp"
 
 #include "surge/core/errors.hpp"
-#include "surge/solver/gauge_math.hpp"
+#include "surge/solver/gauges/gauge_math.hpp"
 
 #include <cmath>
 #include <cstdio>

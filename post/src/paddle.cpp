@@ -2,8 +2,8 @@
 
 #include "surge/core/case_file.hpp"
 #include "surge/core/errors.hpp"
-#include "surge/solver/motion.hpp"
-#include "surge/solver/piston_driver.hpp"
+#include "surge/solver/waves/motion.hpp"
+#include "surge/solver/waves/piston_driver.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,6 +1,6 @@
 #include "surge/post/vorticity.hpp"
 
-#include "surge/solver/kernels.hpp"
+#include "surge/solver/sph/kernels.hpp"
 
 #include <Eigen/Core>
 

@@ -5,7 +5,7 @@
 #include "surge/core/vtk_io.hpp"
 #include "surge/post/body_surfaces.hpp"
 #include "surge/post/vorticity.hpp"
-#include "surge/solver/part_output.hpp"
+#include "surge/solver/run/part_output.hpp"
 
 #include <algorithm>
 #include <unordered_map>

@@ -13,7 +13,7 @@
 #include "surge/core/case_file.hpp"
 #include "surge/core/errors.hpp"
 #include "surge/post/breaking.hpp"
-#include "surge/solver/part_output.hpp"
+#include "surge/solver/run/part_output.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>

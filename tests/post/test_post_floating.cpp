@@ -1,7 +1,7 @@
 // `surge post floating` summary from a floating.csv written by the solver's FloatingLog.
 #include "surge/core/errors.hpp"
 #include "surge/post/floating.hpp"
-#include "surge/solver/floating_record.hpp"
+#include "surge/solver/bodies/floating_record.hpp"
 
 #include <gtest/gtest.h>
 

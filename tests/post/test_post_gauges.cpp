@@ -5,7 +5,7 @@
 #include "test_support.hpp"
 
 #include "surge/core/case_file.hpp"
-#include "surge/solver/part_output.hpp"
+#include "surge/solver/run/part_output.hpp"
 
 #include <gtest/gtest.h>
 

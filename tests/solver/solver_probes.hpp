@@ -1,7 +1,7 @@
 // Measurements on solver snapshots shared by the solver and validation tests.
 #pragma once
 
-#include "surge/solver/kernels.hpp"
+#include "surge/solver/sph/kernels.hpp"
 #include "surge/solver/simulation.hpp"
 
 #include <algorithm>

@@ -2,8 +2,8 @@
 // fluid): shapes at the real surface, bodies resting on the bed within the allowed overlap,
 // 2-D degrees of freedom, FtPause, exact restarts, fluid force/torque as ODE input.
 #include "surge/core/errors.hpp"
-#include "surge/solver/floating_geometry.hpp"
-#include "surge/solver/floating_system.hpp"
+#include "surge/solver/bodies/floating_geometry.hpp"
+#include "surge/solver/bodies/floating_system.hpp"
 
 #include <gtest/gtest.h>
 

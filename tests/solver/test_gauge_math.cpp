@@ -1,5 +1,5 @@
 // Free-surface elevation by the kernel sum (MeasureTool semantics) on lattices of water.
-#include "surge/solver/gauge_math.hpp"
+#include "surge/solver/gauges/gauge_math.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
 // Symplectic step second order on a harmonic oscillator (issue 3, acceptance 3).
-#include "surge/solver/integrators.hpp"
+#include "surge/solver/sph/integrators.hpp"
 
 #include <gtest/gtest.h>
 

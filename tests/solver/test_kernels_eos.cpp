@@ -1,6 +1,6 @@
 // Kernel normalisation and gradient on a lattice; Tait EOS round trip (issue 3, acceptance 3).
-#include "surge/solver/eos.hpp"
-#include "surge/solver/kernels.hpp"
+#include "surge/solver/sph/eos.hpp"
+#include "surge/solver/sph/kernels.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 // Imposed boundary motion (casedef/motion): poses against closed-form trajectories, and
 // moving particles in a Simulation following them.
 #include "surge/core/errors.hpp"
-#include "surge/solver/motion.hpp"
+#include "surge/solver/waves/motion.hpp"
 #include "surge/solver/simulation.hpp"
 #include "test_cases.hpp"
 

@@ -1,8 +1,8 @@
 // Neighbour search against brute force (2-D and 3-D random points) and mDBC ghost-node
 // extrapolation exact for a linear density field (issue 3, acceptance 3).
-#include "surge/solver/kernels.hpp"
-#include "surge/solver/mdbc.hpp"
-#include "surge/solver/neighbour_grid.hpp"
+#include "surge/solver/sph/kernels.hpp"
+#include "surge/solver/boundaries/mdbc.hpp"
+#include "surge/solver/sph/neighbour_grid.hpp"
 
 #include <gtest/gtest.h>
 

@@ -2,8 +2,8 @@
 // trajectory, its place in make_drivers (wins over an mvnull objreal, conflicts with a real
 // motion), several waves (startcoef), and the piston moving the particles of a Simulation.
 #include "surge/core/errors.hpp"
-#include "surge/solver/motion.hpp"
-#include "surge/solver/piston_driver.hpp"
+#include "surge/solver/waves/motion.hpp"
+#include "surge/solver/waves/piston_driver.hpp"
 #include "surge/solver/simulation.hpp"
 #include "test_cases.hpp"
 

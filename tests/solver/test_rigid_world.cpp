@@ -1,6 +1,6 @@
 // ODE rigid bodies alone (no fluid), through RigidWorld as the coupling uses it:
 // a block on a 1:10 slope slides as Coulomb's law says, or sticks.
-#include "surge/solver/rigid_world.hpp"
+#include "surge/solver/bodies/rigid_world.hpp"
 
 #include <gtest/gtest.h>
 

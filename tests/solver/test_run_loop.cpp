@@ -5,9 +5,9 @@
 #include "test_support.hpp"
 
 #include "surge/core/errors.hpp"
-#include "surge/solver/part_output.hpp"
-#include "surge/solver/run_loop.hpp"
-#include "surge/solver/signals.hpp"
+#include "surge/solver/run/part_output.hpp"
+#include "surge/solver/run/run_loop.hpp"
+#include "surge/solver/run/signals.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>

@@ -1,6 +1,6 @@
 // Goring (1978) piston trajectory: stroke, the ODE it must satisfy, rest at both ends,
 // and the differences between the three theories.
-#include "surge/solver/solitary_paddle.hpp"
+#include "surge/solver/waves/solitary_paddle.hpp"
 
 #include <gtest/gtest.h>
 

@@ -13,8 +13,9 @@
 //    float sums over ~10^3 pairs in a different order);
 //  - resting without it (DualSPHysics with Chrono), the bottom face gets no pressure and the
 //    vertical force is below half of Archimedes (here it even points down).
-#include "surge/solver/floating_force.hpp"
-#include "surge/solver/kernels.hpp"
+#include "surge/solver/bodies/floating_force.hpp"
+#include "surge/solver/schemes/registry.hpp"
+#include "surge/solver/sph/kernels.hpp"
 
 #include <gtest/gtest.h>
 
@@ -115,10 +116,14 @@ struct Lattice {
     VecN<D, double> body_force(bool wall_pressure) const {
         const WendlandKernel<D> kern(ph.h);
         const ParticleView<D> pv = view();
+        using Scheme = WcsphScheme<ArtificialViscosity, NoDensityDiffusion>;
+        using Terms = Scheme::WallForceTerms;
+        const Terms::Params params = Scheme::wall_force_params(ph);
         std::vector<VecN<D, float>> acc(nb, VecN<D, float>::zero());
         for (std::size_t i = 0; i < nb; ++i)
             if (body[i] == 0)
-                acc[i] = floating_particle_acceleration<D, WendlandKernel<D>, true>(kern, ph, grid, pv, std::uint32_t(i));
+                acc[i] = floating_particle_acceleration<D, WendlandKernel<D>, Terms>(
+                    kern, ph, params, grid, pv, std::uint32_t(i));
         if (wall_pressure) {
             std::vector<VecN<D, double>> rc(1, VecN<D, double>::zero());
             rc[0][D - 1] = 3 * dp;

@@ -6,7 +6,7 @@
 
 #include "surge/core/case_model.hpp"
 #include "surge/core/h5.hpp"
-#include "surge/solver/floating_record.hpp"
+#include "surge/solver/bodies/floating_record.hpp"
 
 #include <cstdint>
 #include <memory>

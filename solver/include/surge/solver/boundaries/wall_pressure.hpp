@@ -1,0 +1,164 @@
+// Water pressure on a floating body where it meets a wall (docs/decisions.md, "A body
+// resting on a wall keeps its buoyancy"; parameter FtWallPressure).
+//
+// The fluid force of floating_force.hpp sums over FLUID neighbours only. A body resting on
+// the bed has boundary particles, not fluid, under its bottom face, so nothing presses it
+// up while the water above presses it down: a boulder resting in still water got 6 % of
+// its buoyancy (docs/floating.md). A laboratory boulder on a bed has water under it (the
+// contact of two hard, rough faces is not watertight) at the pressure of the water around.
+// Model: the wall particles w within 2h of a body act on it as fluid would, at the pressure
+//
+//   p_wall(r) = max(0, a0 + a·(r − r_c)),
+//   (a0, a) = argmin Σ_k Σ_b W_kb [p_b − a0 − a·(r_b − r_c)]²   (k body, b fluid particles)
+//
+// the weighted linear least-squares fit of the pressure of the fluid around the body
+// (hydrostatic plus the wave's mean gradient: the Froude–Krylov part of the load), and
+//
+//   a_k += −Σ_w m_w [p_wall(r_k) + p_wall(r_w)]/ρ0² ∇_k W_kw          (pressure only)
+//
+// the pressure term of the fluid sum with ρ = ρ0 (the wall particle's volume dp^D). No
+// viscosity: tangential wall forces are ODE's friction. Why this adds no double count: for a
+// uniform p on both sides of a plane face, the symmetric pair sum over a half-space of
+// neighbours gives exactly p per unit area, whether that half-space is fluid, wall, or a
+// water gap over a wall; the wall term only fills the part of the kernel the fluid leaves
+// empty. Without fluid around the body (no samples) there is no wall pressure. When the
+// samples do not span every direction (|smallest eigenvalue| of the scaled normal matrix
+// < 1e-3 of the largest), the gradient is not fitted: p_wall is their weighted mean.
+//
+// Determinism: the per-particle moment sums and accelerations are computed in parallel, one
+// particle per thread; the sums over each body are serial in particle order and in double.
+#pragma once
+
+#include "surge/solver/bodies/floating_system.hpp"
+#include "surge/solver/sph/neighbour_grid.hpp"
+#include "surge/solver/sph/particle_view.hpp"
+#include "surge/solver/sph/physics.hpp"
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <vector>
+
+namespace surge::solver {
+
+// The fitted field of one body: p(r) = max(0, a0 + grad·(r − origin)).
+template <int D>
+struct WallPressureField {
+    bool valid = false;
+    double a0 = 0;
+    VecN<D, double> grad = VecN<D, double>::zero();
+    VecN<D, double> origin = VecN<D, double>::zero();
+    float at(const double* r) const {
+        double p = a0;
+        for (int k = 0; k < D; ++k) p += grad[k] * (r[k] - origin[k]);
+        return float(std::max(0.0, p));
+    }
+};
+
+// Normal equations of the fit for one body particle, φ = [1, (r_b − r_c)/h].
+template <int D>
+struct PressureMoments {
+    Eigen::Matrix<double, D + 1, D + 1> m = Eigen::Matrix<double, D + 1, D + 1>::Zero();
+    Eigen::Matrix<double, D + 1, 1> rhs = Eigen::Matrix<double, D + 1, 1>::Zero();
+};
+
+template <int D, class Kernel>
+PressureMoments<D> fluid_pressure_moments(const Kernel& kern, const Physics<D>& ph,
+                                          const NeighbourGrid<D>& grid, const ParticleView<D>& pv,
+                                          std::uint32_t a, const VecN<D, double>& rc) {
+    PressureMoments<D> pm;
+    int c[D];
+    grid.coords_of_cell(pv.cell[a], c);
+    const double inv_h = 1.0 / ph.h;
+    grid.for_each_range(c, 1, [&](std::uint32_t f, std::uint32_t l) {
+        for (std::uint32_t b = f; b < l; ++b) {
+            double r2 = 0;
+            for (int k = 0; k < D; ++k) r2 += (pv.x[k][a] - pv.x[k][b]) * (pv.x[k][a] - pv.x[k][b]);
+            if (r2 >= ph.support2) continue;
+            const double w = kern.w(float(std::sqrt(r2)));
+            Eigen::Matrix<double, D + 1, 1> phi;
+            phi[0] = 1;
+            for (int k = 0; k < D; ++k) phi[k + 1] = (pv.x[k][b] - rc[k]) * inv_h;
+            pm.m.noalias() += w * phi * phi.transpose();
+            pm.rhs += w * double(pv.press[b]) * phi;
+        }
+    });
+    return pm;
+}
+
+template <int D>
+WallPressureField<D> fit_wall_pressure(const PressureMoments<D>& s, const VecN<D, double>& rc, double h) {
+    WallPressureField<D> f;
+    f.origin = rc;
+    if (!(s.m(0, 0) > 0)) return f;   // no fluid around the body
+    f.valid = true;
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, D + 1, D + 1>> es(s.m / s.m(0, 0));
+    const auto& ev = es.eigenvalues();
+    if (ev[0] < 1e-3 * ev[D]) {
+        f.a0 = s.rhs[0] / s.m(0, 0);
+        return f;
+    }
+    const Eigen::Matrix<double, D + 1, 1> a = s.m.ldlt().solve(s.rhs);
+    f.a0 = a[0];
+    for (int k = 0; k < D; ++k) f.grad[k] = a[k + 1] / h;
+    return f;
+}
+
+// Adds the wall-pressure term to acc[a] for body particle a (type Floating) with field f.
+template <int D, class Kernel>
+void add_wall_pressure(const Kernel& kern, const Physics<D>& ph, const NeighbourGrid<D>& grid,
+                       const ParticleView<D>& pv, const ParticleType* type, std::uint32_t a,
+                       const WallPressureField<D>& f, VecN<D, float>& acc) {
+    int c[D];
+    grid.coords_of_cell(pv.cell[a], c);
+    double ra[D];
+    for (int k = 0; k < D; ++k) ra[k] = pv.x[k][a];
+    const float pa = f.at(ra);
+    const float coef0 = ph.mass_bound / (ph.rho0 * ph.rho0);
+    grid.for_each_range(c, 0, [&](std::uint32_t first, std::uint32_t last) {
+        for (std::uint32_t w = first; w < last; ++w) {
+            if (type[w] == ParticleType::Floating) continue;   // bodies meet bodies through ODE
+            float dx[D];
+            float r2 = 0;
+            double rw[D];
+            for (int k = 0; k < D; ++k) {
+                rw[k] = pv.x[k][w];
+                dx[k] = float(ra[k] - rw[k]);
+                r2 += dx[k] * dx[k];
+            }
+            if (r2 >= ph.support2 || r2 < 1e-18f) continue;
+            const float mcf = coef0 * (pa + f.at(rw)) * kern.fac_inside(std::sqrt(r2));
+            for (int k = 0; k < D; ++k) acc[k] -= mcf * dx[k];
+        }
+    });
+}
+
+// The wall-pressure term of every body added to its particles' acc. body[i]: the body of
+// boundary particle i (−1 for walls), for i < body.size(); rc: each body's centre.
+template <int D, class Kernel>
+void add_wall_pressures(const Kernel& kern, const Physics<D>& ph, const NeighbourGrid<D>& grid,
+                        const ParticleView<D>& pv, const ParticleType* type, const std::vector<int>& body,
+                        const std::vector<VecN<D, double>>& rc, std::vector<VecN<D, float>>& acc) {
+    std::vector<std::uint32_t> idx;   // the body particles, in particle order
+    for (std::size_t i = 0; i < body.size(); ++i)
+        if (body[i] >= 0) idx.push_back(std::uint32_t(i));
+    const std::size_t n = idx.size();
+    std::vector<PressureMoments<D>> mom(n);
+#pragma omp parallel for schedule(dynamic, 64)
+    for (std::size_t j = 0; j < n; ++j)
+        mom[j] = fluid_pressure_moments<D>(kern, ph, grid, pv, idx[j], rc[std::size_t(body[idx[j]])]);
+    std::vector<PressureMoments<D>> sum(rc.size());
+    for (std::size_t j = 0; j < n; ++j) {   // serial, particle order: deterministic
+        sum[std::size_t(body[idx[j]])].m += mom[j].m;
+        sum[std::size_t(body[idx[j]])].rhs += mom[j].rhs;
+    }
+    std::vector<WallPressureField<D>> field(rc.size());
+    for (std::size_t b = 0; b < rc.size(); ++b) field[b] = fit_wall_pressure<D>(sum[b], rc[b], ph.h);
+#pragma omp parallel for schedule(dynamic, 64)
+    for (std::size_t j = 0; j < n; ++j) {
+        const WallPressureField<D>& f = field[std::size_t(body[idx[j]])];
+        if (f.valid) add_wall_pressure<D>(kern, ph, grid, pv, type, idx[j], f, acc[idx[j]]);
+    }
+}
+
+}  // namespace surge::solver

@@ -1,0 +1,25 @@
+// The rates of one fluid particle: a scheme's fluid terms over its fluid and boundary
+// neighbours, plus gravity.
+#pragma once
+
+#include "surge/solver/schemes/pair_loop.hpp"
+
+namespace surge::solver {
+
+template <int D, class Kernel, class Terms>
+inline void fluid_rates(const Kernel& kern, const Physics<D>& ph,
+                        const typename Terms::Params& params, const NeighbourGrid<D>& grid,
+                        const ParticleView<D>& pv, std::uint32_t a, FluidRates<D>& out,
+                        PairStats& st) {
+    const PairSelf<D> self = pair_self(pv, a);
+    CoreSums<D> lanes;
+    typename Terms::template Sums<D> sums;
+    pairs_with_group<D, Kernel, FluidNeighbours, Terms>(kern, ph, ph.mass_fluid, params, grid,
+                                                        pv, a, self, lanes, sums);
+    pairs_with_group<D, Kernel, BoundaryNeighbours, Terms>(kern, ph, ph.mass_bound, params,
+                                                           grid, pv, a, self, lanes, sums);
+    st.pairs += finish_rates<D, Terms>(params, lanes, sums, out, st.visc_dt);
+    for (int k = 0; k < D; ++k) out.acc[k] += ph.gravity[k];
+}
+
+}  // namespace surge::solver

@@ -1,0 +1,29 @@
+// The weakly compressible SPH scheme of DualSPHysics (docs/design.md §3): momentum from
+// the pressure gradient and a viscosity model, density from continuity and a
+// density-diffusion model, gravity added once per particle.
+#pragma once
+
+#include "surge/solver/schemes/term_list.hpp"
+#include "surge/solver/terms/continuity.hpp"
+#include "surge/solver/terms/pressure_gradient.hpp"
+
+namespace surge::solver {
+
+template <class Viscosity, class Diffusion>
+struct WcsphScheme {
+    // Fluid particle a with all its neighbours.
+    using FluidTerms = TermList<PressureGradient, Viscosity, Continuity, Diffusion>;
+    // The fluid's force on a wall particle (floating bodies, bodies/floating_force.hpp).
+    using WallForceTerms = TermList<PressureGradient, Viscosity>;
+
+    template <int D>
+    static typename FluidTerms::Params fluid_params(const Physics<D>& ph) {
+        return FluidTerms::make(ph);
+    }
+    template <int D>
+    static typename WallForceTerms::Params wall_force_params(const Physics<D>& ph) {
+        return {PressureGradient::Params::make(ph), Viscosity::Params::make(ph).wall_side()};
+    }
+};
+
+}  // namespace surge::solver

@@ -1,0 +1,64 @@
+// What the fused pair loop (schemes/pair_loop.hpp) computes once for a pair (a, b) and
+// hands to every term, and what the terms hand back (docs/design.md §3, notation).
+//
+// A term is a small struct with static, inline hooks (see terms/term.hpp): it reads the
+// Pair, adds its contribution to PairRates (the loop applies those to particle a) or to
+// lane sums of its own, and finishes them into the particle's FluidRates. A term does not
+// know how pairs are found, in which order, or on how many threads.
+#pragma once
+
+#include "surge/solver/sph/vec.hpp"
+
+#include <cstdint>
+
+namespace surge::solver {
+
+// The pair loop works on blocks of kLanes consecutive neighbours: every lane is computed
+// and the ones outside the support are masked, so the compiler vectorises the block.
+// Each lane keeps its own partial sums, added in a fixed order at the end: the order of
+// the sums depends only on the particle order, never on the threads.
+constexpr int kLanes = 16;
+
+// Which group the neighbours b of a loop belong to (particles are sorted with the
+// boundary first, so the two groups are separate index ranges).
+struct FluidNeighbours {
+    static constexpr bool fluid = true;
+    static constexpr int group = 1;
+};
+struct BoundaryNeighbours {
+    static constexpr bool fluid = false;
+    static constexpr int group = 0;
+};
+
+template <int D>
+struct Pair {
+    float dx[D];       // r_ab = r_a − r_b
+    float dv[D];       // v_ab = v_a − v_b
+    float r2;          // |r_ab|²
+    float fac;         // F = (dW/dr)/r, so ∇_a W_ab = F r_ab
+    float vr;          // v_ab·r_ab
+    float vr_r2;       // v_ab·r_ab/(|r_ab|² + η²)
+    float eta2;        // η² = 0.01 h²
+    float rhoa, pra;   // particle a: density, pressure
+    float rhob, prb;   // particle b
+    float inv_rhob;    // 1/ρ_b
+    float mb;          // mass of b
+    bool in;           // b lies in the support of a (the lane counts)
+};
+
+// A pair's contributions to particle a, applied by the loop where the pair counts.
+template <int D>
+struct PairRates {
+    float grad = 0;     // C in  dv_a/dt −= m_b C ∇_a W_ab  (radial terms share ∇W)
+    float acc[D] = {};  // any other acceleration of a
+    float drho = 0;     // dρ_a/dt
+};
+
+// The rates of fluid particle a once all its pairs are summed.
+template <int D>
+struct FluidRates {
+    VecN<D, float> acc;   // dv_a/dt
+    float drho = 0;       // dρ_a/dt
+};
+
+}  // namespace surge::solver

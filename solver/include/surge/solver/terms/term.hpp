@@ -1,0 +1,35 @@
+// The hooks a term of the pair loop may define (docs/design.md §4). A term derives from
+// Term and hides the hooks it needs; the others stay empty and vanish when inlined.
+//
+//   adds_acc, adds_drho               whether pair() writes PairRates::acc / ::drho
+//   struct Params;                    constants of the term, made once from Physics
+//   template <int D> struct Sums;     lane sums of its own (e.g. a diffusion sum)
+//   pair<Nb>(params, pair, rates, sums, lane)
+//                                     one pair with a neighbour of group Nb
+//   finish(params, sums, rates)       turns its sums into particle a's rates
+//
+// Adding a term is a new file with such a struct, plus its place in a scheme
+// (schemes/registry.hpp).
+#pragma once
+
+#include "surge/solver/sph/physics.hpp"
+#include "surge/solver/terms/pair.hpp"
+
+namespace surge::solver {
+
+struct Term {
+    static constexpr bool adds_acc = false;    // pair() adds to PairRates::acc
+    static constexpr bool adds_drho = false;   // pair() adds to PairRates::drho
+    struct Params {
+        template <int D>
+        static Params make(const Physics<D>&) { return {}; }
+    };
+    template <int D>
+    struct Sums {};
+    template <class Nb, int D, class P, class S>
+    static void pair(const P&, const Pair<D>&, PairRates<D>&, S&, int) {}
+    template <int D, class P, class S>
+    static void finish(const P&, const S&, FluidRates<D>&) {}
+};
+
+}  // namespace surge::solver

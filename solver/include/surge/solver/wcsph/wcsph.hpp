@@ -1,0 +1,106 @@
+// The WCSPH solver behind Simulation, written once over the dimension D (2: x-z plane).
+//
+// State is a structure of arrays kept sorted by (group, cell) (see neighbour_grid.hpp),
+// re-sorted at the end of every step (which also drops excluded particles), so that a
+// saved state restarts bit-identically. A step is: boundary motion, mDBC (if chosen),
+// pressure, interaction, integration (symplectic: twice), exclusion, sort.
+#pragma once
+
+#include "surge/solver/bodies/floating_system.hpp"
+#include "surge/solver/sph/kernels.hpp"
+#include "surge/solver/waves/motion.hpp"
+#include "surge/solver/sph/neighbour_grid.hpp"
+#include "surge/solver/sph/particles.hpp"
+#include "surge/solver/sph/physics.hpp"
+#include "surge/solver/simulation.hpp"
+
+#include <memory>
+#include <vector>
+
+namespace surge::solver {
+
+template <int D>
+class Wcsph final : public Simulation {
+public:
+    explicit Wcsph(const CaseModel& model);
+
+    double time() const override { return time_; }
+    double last_dt() const override { return last_dt_; }
+    const Counters& counters() const override { return counters_; }
+    std::size_t particle_count() const override { return p_.size(); }
+    std::size_t fluid_count() const override { return p_.size() - nbound_; }
+    void advance() override;
+    std::vector<ExcludedParticle> take_excluded() override;
+    Snapshot snapshot() const override;
+    void save_state(h5::File& f, const std::string& group) const override;
+    void load_state(const h5::File& f, const std::string& group) override;
+    std::size_t memory_bytes() const override;
+    std::vector<FloatingRecord> floating_records() const override;
+
+    // For tests and the benchmark.
+    const Physics<D>& physics() const { return ph_; }
+    double dt_next() const { return dt_next_; }
+
+private:
+    struct StepReduce {
+        double ace_max2 = 0;    // max |F_a|^2 over fluid
+        float visc_dt = 0;
+    };
+    void sort_and_compact();
+    void compute_pressure();
+    void apply_mdbc();
+    StepReduce interact();   // fills ace_, ar_
+    template <class Kernel, class Scheme>
+    StepReduce interact_with(const Kernel& k, Scheme);
+    void place_moving(double t);
+    double dt_from(const StepReduce& a, const StepReduce& b) const;
+    double clamp_dt(double dt);
+    void step_symplectic(double dt);
+    void step_verlet();
+    void exclude_and_check();
+    void setup_floatings(const CaseModel& model);    // wcsph_floating.cpp
+    void floating_step(double h, bool predictor);
+    Vec3 to3(const VecN<D, double>& p) const;
+    VecN<D, double> fromd(const Vec3& p) const;
+
+    // Configuration.
+    Physics<D> ph_;
+    int kernel_ = 2;
+    int step_algorithm_ = 2;
+    int verlet_steps_ = 40;
+    bool mdbc_ = false;
+    bool wall_pressure_ = true;   // FtWallPressure (wall_pressure.hpp)
+    double cfl_ = 0.2, dt_min_ = 0, dt_fixed_ = 0, dt_ini_ = 0;
+    double parts_out_max_ = 1;
+    float rho_out_min_ = 700, rho_out_max_ = 1300;
+    VecN<D, double> dom_lo_{}, dom_hi_{};
+    double plane_y_ = 0;   // 2-D: the y of the x-z plane
+    std::vector<std::unique_ptr<PoseDriver>> drivers_;
+    std::vector<int> ref_driver_;   // per motion slot: its driver
+    std::vector<Vec3> ref_pos0_, ref_n0_;
+    std::size_t fluid_initial_ = 0;
+    std::unique_ptr<FloatingSystem> floating_;      // floating bodies (none: null)
+    std::vector<Vec3> fforce_, ftorque_;
+    std::vector<VecN<D, float>> facc_;
+
+    // State.
+    ParticleSoA<D> p_;
+    std::size_t nbound_ = 0;        // boundary particles come first after each sort
+    double time_ = 0, last_dt_ = 0, dt_next_ = 0;
+    std::uint64_t verlet_count_ = 0;
+    Counters counters_;
+    std::vector<ExcludedParticle> excluded_;
+    std::vector<std::uint8_t> gone_;   // marked for exclusion before the next sort
+
+    // Work arrays (kept to avoid allocation in the step).
+    NeighbourGrid<D> grid_;
+    std::vector<std::uint32_t> cell_, keys_, perm_;
+    std::vector<unsigned char> tmp_;
+    std::vector<float> press_, ar_, rho0_;
+    std::vector<double> hx_[D];      // pair-loop copies, one array per component, padded
+    std::vector<float> hv_[D], hrho_;
+    std::vector<VecN<D, float>> ace_, vel0_;
+    std::vector<VecN<D, double>> pos0_;
+};
+
+}  // namespace surge::solver

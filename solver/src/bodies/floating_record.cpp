@@ -1,0 +1,73 @@
+// out/floating.csv writer (floating_record.hpp).
+#include "surge/solver/bodies/floating_record.hpp"
+
+#include "surge/core/errors.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+#include <string>
+
+namespace surge::solver {
+
+const char* const kFloatingCsvHeader =
+    "time[s],mk,mkbound,mass[kg],cx[m],cy[m],cz[m],vx[m/s],vy[m/s],vz[m/s],"
+    "wx[rad/s],wy[rad/s],wz[rad/s],roll[deg],pitch[deg],yaw[deg],qw,qx,qy,qz,"
+    "fluid_fx[N],fluid_fy[N],fluid_fz[N],fluid_tx[N*m],fluid_ty[N*m],fluid_tz[N*m],"
+    "contact_fx[N],contact_fy[N],contact_fz[N],contact_tx[N*m],contact_ty[N*m],contact_tz[N*m]";
+
+Vec3 roll_pitch_yaw_deg(const Eigen::Quaterniond& q) {
+    const Eigen::Matrix3d R = q.normalized().toRotationMatrix();
+    constexpr double deg = 180.0 / 3.14159265358979323846;
+    const double roll = std::atan2(R(2, 1), R(2, 2));
+    const double pitch = std::asin(std::max(-1.0, std::min(1.0, -R(2, 0))));
+    const double yaw = std::atan2(R(1, 0), R(0, 0));
+    return {roll * deg, pitch * deg, yaw * deg};
+}
+
+FloatingLog::FloatingLog(const std::filesystem::path& file, const double* keep_until) : file_(file) {
+    std::string kept;
+    if (keep_until) {
+        std::ifstream in(file);
+        std::string line;
+        std::getline(in, line);  // header
+        while (std::getline(in, line)) {
+            if (line.empty()) continue;
+            const double t = std::strtod(line.c_str(), nullptr);
+            if (t <= *keep_until * (1 + 1e-12) + 1e-15) kept += line + "\n";
+        }
+    }
+    out_.open(file, std::ios::trunc);
+    if (!out_) throw RunError(file.string() + ": cannot write");
+    out_ << kFloatingCsvHeader << "\n" << kept;
+    out_.flush();
+}
+
+void FloatingLog::append(double time, const std::vector<FloatingRecord>& bodies) {
+    char buf[64];
+    auto num = [&](std::ostringstream& os, double v) {
+        std::snprintf(buf, sizeof buf, ",%.10g", v);
+        os << buf;
+    };
+    for (const FloatingRecord& b : bodies) {
+        std::ostringstream os;
+        std::snprintf(buf, sizeof buf, "%.10g", time);
+        os << buf << "," << b.mk << "," << b.mkbound;
+        num(os, b.mass);
+        for (const Vec3* v : {&b.center, &b.lin_vel, &b.ang_vel})
+            for (int k = 0; k < 3; ++k) num(os, (*v)[k]);
+        const Vec3 rpy = roll_pitch_yaw_deg(b.orientation);
+        for (int k = 0; k < 3; ++k) num(os, rpy[k]);
+        num(os, b.orientation.w());
+        num(os, b.orientation.x());
+        num(os, b.orientation.y());
+        num(os, b.orientation.z());
+        for (const Vec3* v : {&b.fluid_force, &b.fluid_torque, &b.contact_force, &b.contact_torque})
+            for (int k = 0; k < 3; ++k) num(os, (*v)[k]);
+        out_ << os.str() << "\n";
+    }
+    out_.flush();
+    if (!out_) throw RunError(file_.string() + ": write failed (disk full?)");
+}
+
+}  // namespace surge::solver

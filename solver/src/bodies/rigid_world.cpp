@@ -1,0 +1,307 @@
+// ODE behind RigidWorld. Choices (see docs/decisions.md, "ODE contact"):
+// - dWorldStep (the exact "big matrix" LCP solver), not QuickStep: a handful of bodies,
+//   and QuickStep's iterative friction leaves creep that would move a boulder which
+//   static friction must hold (acceptance: < 1e-4 m in 1 s on a 1:10 slope, mu = 0.6).
+//   dWorldStep has no randomised constraint ordering, so runs are reproducible.
+// - Contact friction: dContactApprox1 (friction bound mu * normal force of the same
+//   solve: Coulomb's law) with the first friction direction along the slip velocity, so
+//   the pyramid is exact in the sliding direction; static/kinetic coefficient chosen by
+//   slip speed (friction_coefficient).
+// - Allowed overlap distancedp*dp as ODE's contact surface layer: contacts closer than
+//   that are not pushed apart, which stops jitter of resting bodies.
+// - ERP 0.2 / CFM 1e-9: overlap beyond the layer is removed over ~5 steps with a near
+//   rigid contact; SPH time steps (1e-5..1e-4 s) make that a fraction of a millisecond.
+// - Locked degrees of freedom (translationDOF / rotationDOF, and 2-D cases) as ODE
+//   linear and angular motors with zero target velocity and unbounded force: exact
+//   velocity constraints solved with the contacts.
+#include "surge/solver/bodies/rigid_world.hpp"
+
+#include "surge/core/errors.hpp"
+
+#include <ode/ode.h>
+
+#include <algorithm>
+#include <cmath>
+#include <mutex>
+
+namespace surge::solver {
+
+ContactMaterial combine(const ContactMaterial& a, const ContactMaterial& b) {
+    ContactMaterial m;
+    m.kfric = std::min(a.kfric, b.kfric);
+    const double sa = a.sfric >= 0 ? a.sfric : a.kfric;
+    const double sb = b.sfric >= 0 ? b.sfric : b.kfric;
+    m.sfric = std::min(sa, sb);
+    m.restitution = 0.5 * (a.restitution + b.restitution);
+    return m;
+}
+
+double friction_coefficient(const ContactMaterial& m, double slip_speed, double stick_speed) {
+    const double s = m.sfric >= 0 ? m.sfric : m.kfric;
+    return slip_speed < stick_speed ? s : m.kfric;
+}
+
+namespace {
+void init_ode_once() {
+    // ODE needs one global initialisation per process; it is never undone (ODE allows it).
+    static std::once_flag once;
+    std::call_once(once, [] {
+        dInitODE2(0);
+        dAllocateODEDataForThread(dAllocateMaskAll);
+    });
+}
+
+void to_ode_rotation(const Eigen::Matrix3d& r, dMatrix3 out) {
+    for (int i = 0; i < 3; ++i) {
+        for (int j = 0; j < 3; ++j) out[4 * i + j] = r(i, j);
+        out[4 * i + 3] = 0;
+    }
+}
+
+struct GeomInfo {
+    int body = -1;  // -1: fixed geometry
+    ContactMaterial material;
+};
+}  // namespace
+
+struct RigidWorld::Impl {
+    dWorldID world = nullptr;
+    dSpaceID space = nullptr;
+    dJointGroupID contacts = nullptr;
+    ContactSettingsOde settings;
+    std::vector<dBodyID> bodies;
+    std::vector<GeomInfo> geom_info;             // indexed by dGeomGetData
+    std::vector<dTriMeshDataID> mesh_data;
+    std::vector<std::vector<double>> mesh_vertices;
+    std::vector<std::vector<dTriIndex>> mesh_indices;
+    std::vector<dJointFeedback> feedback;        // reused storage, one per contact
+    std::vector<std::pair<int, int>> feedback_bodies;
+    std::vector<BodyState> last;
+
+    dGeomID make_geom(const CollisionGeometry& g) {
+        if (g.kind == CollisionGeometry::Kind::Box) {
+            if (!(g.size.minCoeff() > 0)) throw RunError("rigid body: box with a non-positive size");
+            return dCreateBox(space, g.size.x(), g.size.y(), g.size.z());
+        }
+        if (g.vertices.size() < 9 || g.triangles.size() < 3)
+            throw RunError("rigid body: empty collision mesh");
+        mesh_vertices.push_back(g.vertices);
+        mesh_indices.emplace_back(g.triangles.begin(), g.triangles.end());
+        dTriMeshDataID data = dGeomTriMeshDataCreate();
+        dGeomTriMeshDataBuildDouble(data, mesh_vertices.back().data(), 3 * sizeof(double),
+                                    static_cast<int>(g.vertices.size() / 3),
+                                    mesh_indices.back().data(),
+                                    static_cast<int>(g.triangles.size()), 3 * sizeof(dTriIndex));
+        mesh_data.push_back(data);
+        return dCreateTriMesh(space, data, nullptr, nullptr, nullptr);
+    }
+
+    void collide_pair(dGeomID a, dGeomID b) {
+        const auto& ia = geom_info[reinterpret_cast<std::size_t>(dGeomGetData(a))];
+        const auto& ib = geom_info[reinterpret_cast<std::size_t>(dGeomGetData(b))];
+        if (ia.body < 0 && ib.body < 0) return;  // fixed against fixed
+        std::vector<dContact> c(static_cast<std::size_t>(settings.max_contacts));
+        const int n = dCollide(a, b, settings.max_contacts, &c[0].geom, sizeof(dContact));
+        const ContactMaterial mat = combine(ia.material, ib.material);
+        dBodyID ba = ia.body >= 0 ? bodies[ia.body] : nullptr;
+        dBodyID bb = ib.body >= 0 ? bodies[ib.body] : nullptr;
+        for (int k = 0; k < n; ++k) {
+            dContact& ct = c[k];
+            // Relative velocity at the contact point gives the slip direction and speed.
+            dVector3 va = {0, 0, 0, 0}, vb = {0, 0, 0, 0};
+            if (ba) dBodyGetPointVel(ba, ct.geom.pos[0], ct.geom.pos[1], ct.geom.pos[2], va);
+            if (bb) dBodyGetPointVel(bb, ct.geom.pos[0], ct.geom.pos[1], ct.geom.pos[2], vb);
+            Vec3 vrel(va[0] - vb[0], va[1] - vb[1], va[2] - vb[2]);
+            Vec3 nrm(ct.geom.normal[0], ct.geom.normal[1], ct.geom.normal[2]);
+            Vec3 vt = vrel - vrel.dot(nrm) * nrm;
+            const double slip = vt.norm();
+            ct.surface.mode = dContactApprox1 | dContactSoftCFM | dContactSoftERP;
+            ct.surface.mu = friction_coefficient(mat, slip, settings.stick_speed);
+            ct.surface.soft_cfm = settings.cfm;
+            ct.surface.soft_erp = settings.erp;
+            if (slip > 1e-12) {
+                ct.surface.mode |= dContactFDir1;
+                vt /= slip;
+                ct.fdir1[0] = vt.x();
+                ct.fdir1[1] = vt.y();
+                ct.fdir1[2] = vt.z();
+            }
+            if (mat.restitution > 0) {
+                ct.surface.mode |= dContactBounce;
+                ct.surface.bounce = mat.restitution;
+                ct.surface.bounce_vel = 1e-3;
+            }
+            dJointID j = dJointCreateContact(world, contacts, &ct);
+            dJointAttach(j, ba, bb);
+            feedback_bodies.emplace_back(ia.body, ib.body);
+            feedback.emplace_back();
+            j_pending.push_back(j);
+        }
+    }
+    std::vector<dJointID> j_pending;
+
+    static void near_callback(void* data, dGeomID a, dGeomID b) {
+        static_cast<Impl*>(data)->collide_pair(a, b);
+    }
+};
+
+RigidWorld::RigidWorld(const Vec3& gravity, const ContactSettingsOde& settings)
+    : impl_(std::make_unique<Impl>()) {
+    init_ode_once();
+    impl_->settings = settings;
+    impl_->world = dWorldCreate();
+    dWorldSetGravity(impl_->world, gravity.x(), gravity.y(), gravity.z());
+    dWorldSetERP(impl_->world, settings.erp);
+    dWorldSetCFM(impl_->world, settings.cfm);
+    dWorldSetContactSurfaceLayer(impl_->world, settings.allowed_overlap);
+    dWorldSetAutoDisableFlag(impl_->world, 0);
+    // Simple space: pairs in insertion order, so collisions are deterministic.
+    impl_->space = dSimpleSpaceCreate(nullptr);
+    impl_->contacts = dJointGroupCreate(0);
+}
+
+RigidWorld::~RigidWorld() {
+    dJointGroupDestroy(impl_->contacts);
+    dSpaceDestroy(impl_->space);  // destroys its geoms
+    for (dTriMeshDataID d : impl_->mesh_data) dGeomTriMeshDataDestroy(d);
+    dWorldDestroy(impl_->world);
+}
+
+int RigidWorld::add_body(const RigidBodySpec& s) {
+    if (!(s.mass > 0)) throw RunError("rigid body: mass must be positive");
+    dBodyID b = dBodyCreate(impl_->world);
+    dMass m;
+    dMassSetZero(&m);
+    // ODE wants the centre of mass at the body origin: the body frame is the world frame
+    // translated to the centre of mass (identity rotation at the start).
+    const Eigen::Matrix3d& I = s.inertia;
+    dMassSetParameters(&m, s.mass, 0, 0, 0, I(0, 0), I(1, 1), I(2, 2), I(0, 1), I(0, 2), I(1, 2));
+    if (!dMassCheck(&m)) throw RunError("rigid body: inertia tensor is not physical");
+    dBodySetMass(b, &m);
+    dBodySetPosition(b, s.center.x(), s.center.y(), s.center.z());
+    dBodySetLinearVel(b, s.linear_velocity.x(), s.linear_velocity.y(), s.linear_velocity.z());
+    dBodySetAngularVel(b, s.angular_velocity.x(), s.angular_velocity.y(), s.angular_velocity.z());
+    const int index = static_cast<int>(impl_->bodies.size());
+    impl_->bodies.push_back(b);
+
+    dGeomID g = impl_->make_geom(s.shape);
+    dGeomSetBody(g, b);
+    const Vec3 off = s.shape.center - s.center;
+    dGeomSetOffsetPosition(g, off.x(), off.y(), off.z());
+    dMatrix3 r;
+    to_ode_rotation(s.shape.rotation, r);
+    dGeomSetOffsetRotation(g, r);
+    dGeomSetData(g, reinterpret_cast<void*>(impl_->geom_info.size()));
+    impl_->geom_info.push_back({index, s.material});
+
+    // Locked axes: motors with zero velocity and unbounded force (world axes).
+    std::vector<int> lin, ang;
+    for (int k = 0; k < 3; ++k) {
+        if (s.translation_dof[k] == 0) lin.push_back(k);
+        if (s.rotation_dof[k] == 0) ang.push_back(k);
+    }
+    const int params_vel[3] = {dParamVel1, dParamVel2, dParamVel3};
+    const int params_fmax[3] = {dParamFMax1, dParamFMax2, dParamFMax3};
+    if (!lin.empty()) {
+        dJointID lm = dJointCreateLMotor(impl_->world, nullptr);
+        dJointAttach(lm, b, nullptr);
+        dJointSetLMotorNumAxes(lm, static_cast<int>(lin.size()));
+        for (std::size_t a = 0; a < lin.size(); ++a) {
+            dJointSetLMotorAxis(lm, static_cast<int>(a), 0, lin[a] == 0, lin[a] == 1, lin[a] == 2);
+            dJointSetLMotorParam(lm, params_vel[a], 0);
+            dJointSetLMotorParam(lm, params_fmax[a], dInfinity);
+        }
+    }
+    if (!ang.empty()) {
+        dJointID am = dJointCreateAMotor(impl_->world, nullptr);
+        dJointAttach(am, b, nullptr);
+        dJointSetAMotorMode(am, dAMotorUser);
+        dJointSetAMotorNumAxes(am, static_cast<int>(ang.size()));
+        for (std::size_t a = 0; a < ang.size(); ++a) {
+            dJointSetAMotorAxis(am, static_cast<int>(a), 0, ang[a] == 0, ang[a] == 1, ang[a] == 2);
+            dJointSetAMotorParam(am, params_vel[a], 0);
+            dJointSetAMotorParam(am, params_fmax[a], dInfinity);
+        }
+    }
+    impl_->last.push_back(state(index));
+    return index;
+}
+
+void RigidWorld::add_fixed(const CollisionGeometry& geometry, const ContactMaterial& material) {
+    dGeomID g = impl_->make_geom(geometry);
+    if (geometry.kind == CollisionGeometry::Kind::Box) {
+        dGeomSetPosition(g, geometry.center.x(), geometry.center.y(), geometry.center.z());
+        dMatrix3 r;
+        to_ode_rotation(geometry.rotation, r);
+        dGeomSetRotation(g, r);
+    }
+    dGeomSetData(g, reinterpret_cast<void*>(impl_->geom_info.size()));
+    impl_->geom_info.push_back({-1, material});
+}
+
+void RigidWorld::step(double dt, const std::vector<Vec3>& forces, const std::vector<Vec3>& torques) {
+    Impl& w = *impl_;
+    for (std::size_t i = 0; i < w.bodies.size(); ++i) {
+        if (i < forces.size()) dBodyAddForce(w.bodies[i], forces[i].x(), forces[i].y(), forces[i].z());
+        if (i < torques.size())
+            dBodyAddTorque(w.bodies[i], torques[i].x(), torques[i].y(), torques[i].z());
+    }
+    w.feedback.clear();
+    w.feedback_bodies.clear();
+    w.j_pending.clear();
+    w.feedback.reserve(64);
+    dSpaceCollide(w.space, &w, &Impl::near_callback);
+    // Feedback storage is stable only once all contacts exist (the vector may grow above).
+    for (std::size_t k = 0; k < w.j_pending.size(); ++k) dJointSetFeedback(w.j_pending[k], &w.feedback[k]);
+    if (dWorldStep(w.world, dt) == 0) throw RunError("rigid bodies: ODE step failed (out of memory)");
+    for (std::size_t i = 0; i < w.bodies.size(); ++i) {
+        w.last[i].contact_force.setZero();
+        w.last[i].contact_torque.setZero();
+    }
+    for (std::size_t k = 0; k < w.feedback.size(); ++k) {
+        const dJointFeedback& f = w.feedback[k];
+        const auto [b1, b2] = w.feedback_bodies[k];
+        if (b1 >= 0) {
+            w.last[b1].contact_force += Vec3(f.f1[0], f.f1[1], f.f1[2]);
+            w.last[b1].contact_torque += Vec3(f.t1[0], f.t1[1], f.t1[2]);
+        }
+        if (b2 >= 0) {
+            w.last[b2].contact_force += Vec3(f.f2[0], f.f2[1], f.f2[2]);
+            w.last[b2].contact_torque += Vec3(f.t2[0], f.t2[1], f.t2[2]);
+        }
+    }
+    dJointGroupEmpty(w.contacts);
+}
+
+std::size_t RigidWorld::body_count() const { return impl_->bodies.size(); }
+
+BodyState RigidWorld::state(int body) const {
+    dBodyID b = impl_->bodies.at(static_cast<std::size_t>(body));
+    BodyState s;
+    const dReal* p = dBodyGetPosition(b);
+    const dReal* q = dBodyGetQuaternion(b);  // w, x, y, z
+    const dReal* v = dBodyGetLinearVel(b);
+    const dReal* w = dBodyGetAngularVel(b);
+    s.center = Vec3(p[0], p[1], p[2]);
+    s.orientation = Eigen::Quaterniond(q[0], q[1], q[2], q[3]);
+    s.linear_velocity = Vec3(v[0], v[1], v[2]);
+    s.angular_velocity = Vec3(w[0], w[1], w[2]);
+    if (static_cast<std::size_t>(body) < impl_->last.size()) {
+        s.contact_force = impl_->last[body].contact_force;
+        s.contact_torque = impl_->last[body].contact_torque;
+    }
+    return s;
+}
+
+void RigidWorld::set_state(int body, const BodyState& s) {
+    dBodyID b = impl_->bodies.at(static_cast<std::size_t>(body));
+    dBodySetPosition(b, s.center.x(), s.center.y(), s.center.z());
+    dQuaternion q = {s.orientation.w(), s.orientation.x(), s.orientation.y(), s.orientation.z()};
+    dBodySetQuaternion(b, q);
+    dBodySetLinearVel(b, s.linear_velocity.x(), s.linear_velocity.y(), s.linear_velocity.z());
+    dBodySetAngularVel(b, s.angular_velocity.x(), s.angular_velocity.y(), s.angular_velocity.z());
+    impl_->last[body].contact_force = s.contact_force;
+    impl_->last[body].contact_torque = s.contact_torque;
+}
+
+}  // namespace surge::solver

@@ -1,0 +1,171 @@
+#include "surge/solver/gauges/run_gauges.hpp"
+
+#include "surge/core/errors.hpp"
+#include "surge/solver/gauges/gauge_math.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <set>
+#include <sstream>
+
+namespace surge::solver {
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string fmt(double v) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.9g", v);
+    return buf;
+}
+
+std::string where(const Gauge& g) { return "execution/special/gauges " + g.kind + " '" + g.name + "'"; }
+
+void check_point(const Gauge& g, const CaseModel& m, const Vec3& p, const char* which) {
+    const std::string out = outside_domain(m, p);
+    if (!out.empty()) throw RunError(where(g) + ": " + which + " " + out);
+}
+
+void check_gauge(const Gauge& g, const CaseModel& m) {
+    if (g.kind == "swl") {
+        check_point(g, m, g.point0, "point0");
+        check_point(g, m, g.point2, "point2");
+        if (!(g.pointdp > 0)) throw RunError(where(g) + ": pointdp must be positive");
+        if (!(g.point2.z() > g.point0.z()))
+            throw RunError(where(g) + ": point2 must lie above point0 (a vertical segment going up)");
+        if (std::abs(g.point2.x() - g.point0.x()) > 1e-9 ||
+            (m.dim == 3 && std::abs(g.point2.y() - g.point0.y()) > 1e-9))
+            throw RunError(where(g) + ": point0 and point2 must share x and y (a vertical segment)");
+    } else if (g.kind == "velocity") {
+        check_point(g, m, g.point0, "point");
+    } else {
+        throw RunError(where(g) + ": unknown gauge kind (expected swl or velocity)");
+    }
+    if (g.computedt < 0) throw RunError(where(g) + ": computedt must be >= 0");
+    if (g.name.empty() || g.name.find_first_of("/\\") != std::string::npos)
+        throw RunError(where(g) + ": the name must be non-empty and hold no '/' (it names the file)");
+}
+
+// Rows (after the header) whose time is at or before t_keep; returns the bytes kept.
+void cut_back(const fs::path& file, double t_keep) {
+    std::ifstream in(file);
+    if (!in) return;
+    std::ostringstream kept;
+    std::string line;
+    bool header = true;
+    while (std::getline(in, line)) {
+        if (header) {
+            kept << line << "\n";
+            header = false;
+            continue;
+        }
+        const double t = std::strtod(line.c_str(), nullptr);
+        if (t > t_keep) break;   // rows are in time order
+        kept << line << "\n";
+    }
+    in.close();
+    const fs::path tmp = file.string() + ".tmp";
+    {
+        std::ofstream o(tmp, std::ios::trunc);
+        o << kept.str();
+        if (!o) throw RunError(tmp.string() + ": cannot write");
+    }
+    fs::rename(tmp, file);
+}
+
+std::string header_of(const Gauge& g) {
+    return g.kind == "swl" ? "time [s],z_surface [m]" : "time [s],vx [m/s],vy [m/s],vz [m/s]";
+}
+
+}  // namespace
+
+std::vector<std::optional<double>> measure_gauge(const Gauge& g, const CaseModel& model,
+                                                 const Snapshot& s) {
+    std::vector<double> pos;
+    std::vector<float> rho, vel;
+    pos.reserve(3 * s.size());
+    for (std::size_t i = 0; i < s.size(); ++i) {
+        if (s.type[i] != ParticleType::Fluid) continue;
+        pos.insert(pos.end(), {s.pos[3 * i], s.pos[3 * i + 1], s.pos[3 * i + 2]});
+        vel.insert(vel.end(), {s.vel[3 * i], s.vel[3 * i + 1], s.vel[3 * i + 2]});
+        rho.push_back(s.rho[i]);
+    }
+    FluidCloud c;
+    c.pos = pos.data();
+    c.rho = rho.data();
+    c.count = rho.size();
+    c.mass = model.constants.massfluid;
+    const GaugeKernel k{model.parameters.kernel, model.dim, model.constants.h};
+    if (g.kind == "swl") {
+        const auto near = near_vertical_line(c, k, g.point0.x(), g.point0.y());
+        return {free_surface_elevation(c, near, k, g.point0.x(), g.point0.y(), g.point0.z(),
+                                       g.point2.z(), g.pointdp)};
+    }
+    const auto v = shepard_interpolate(c, vel.data(), 3, k, g.point0.x(), g.point0.y(),
+                                       g.point0.z());
+    if (!v) return {std::nullopt, std::nullopt, std::nullopt};
+    return {(*v)[0], (*v)[1], (*v)[2]};
+}
+
+bool GaugeRecorder::Active::due(double t) const {
+    const double eps = 1e-9 * dt;
+    if (t + eps < gauge.start) return false;
+    if (gauge.end >= 0 && t > gauge.end + eps) return false;
+    return t + eps >= next_k * dt;
+}
+
+GaugeRecorder::GaugeRecorder(const CaseModel& model, const fs::path& dir, double tout,
+                             std::optional<double> restart_time)
+    : model_(model) {
+    std::set<std::string> names;
+    for (const Gauge& g : model.gauges) {
+        check_gauge(g, model);
+        if (!names.insert(g.name).second)
+            throw RunError(where(g) + ": two gauges share this name (each names a file)");
+    }
+    if (model.gauges.empty()) return;
+    std::error_code ec;
+    fs::create_directories(dir, ec);
+    if (ec) throw RunError(dir.string() + ": cannot create folder: " + ec.message());
+    for (const Gauge& g : model.gauges) {
+        Active a;
+        a.gauge = g;
+        a.dt = g.computedt > 0 ? g.computedt : tout;
+        a.file = dir / (g.name + ".csv");
+        if (restart_time && fs::exists(a.file)) {
+            cut_back(a.file, *restart_time);
+            a.next_k = static_cast<long long>(std::floor((*restart_time + 1e-9 * a.dt) / a.dt)) + 1;
+            a.out = std::make_unique<std::ofstream>(a.file, std::ios::app);
+        } else {
+            if (restart_time)   // a gauge added since: it starts now
+                a.next_k = static_cast<long long>(std::floor((*restart_time + 1e-9 * a.dt) / a.dt)) + 1;
+            a.out = std::make_unique<std::ofstream>(a.file, std::ios::trunc);
+            *a.out << header_of(g) << "\n";
+        }
+        if (!*a.out) throw RunError(a.file.string() + ": cannot write");
+        a.out->flush();
+        gauges_.push_back(std::move(a));
+    }
+}
+
+GaugeRecorder::~GaugeRecorder() = default;
+
+bool GaugeRecorder::due(double t) const {
+    for (const auto& a : gauges_)
+        if (a.due(t)) return true;
+    return false;
+}
+
+void GaugeRecorder::sample(const Snapshot& s) {
+    for (auto& a : gauges_) {
+        if (!a.due(s.time)) continue;
+        std::string row = fmt(s.time);
+        for (const auto& v : measure_gauge(a.gauge, model_, s)) row += "," + (v ? fmt(*v) : "");
+        *a.out << row << "\n";
+        a.out->flush();
+        if (!*a.out) throw RunError(a.file.string() + ": cannot write (disk full?)");
+        a.next_k = static_cast<long long>(std::floor((s.time + 1e-9 * a.dt) / a.dt)) + 1;
+    }
+}
+
+}  // namespace surge::solver

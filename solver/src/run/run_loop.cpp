@@ -1,0 +1,396 @@
+#include "surge/solver/run/run_loop.hpp"
+
+#include "surge/core/case_file.hpp"
+#include "surge/core/errors.hpp"
+#include "surge/solver/run/checkpoint.hpp"
+#include "surge/solver/run/excluded_log.hpp"
+#include "surge/solver/run/part_output.hpp"
+#include "surge/solver/run/progress.hpp"
+#include "surge/solver/gauges/run_gauges.hpp"
+#include "surge/solver/run/signals.hpp"
+
+#include <omp.h>
+
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <sstream>
+
+namespace surge::solver {
+namespace fs = std::filesystem;
+
+const char* to_string(RunStatus s) {
+    switch (s) {
+        case RunStatus::Finished: return "finished";
+        case RunStatus::Interrupted: return "interrupted";
+        case RunStatus::Failed: return "failed";
+    }
+    return "failed";
+}
+
+fs::path move_old_output_aside(const fs::path& out) {
+    std::error_code ec;
+    if (!fs::exists(out)) return {};
+    if (fs::is_directory(out) && fs::is_empty(out)) return {};
+    for (int n = 1;; ++n) {
+        fs::path aside = out.parent_path() / (out.filename().string() + ".old-" + std::to_string(n));
+        if (fs::exists(aside)) continue;
+        fs::rename(out, aside, ec);
+        if (ec) throw RunError(out.string() + ": cannot move the previous output aside: " + ec.message());
+        return aside;
+    }
+}
+
+namespace {
+
+std::string fmt(const char* f, double v) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, f, v);
+    return buf;
+}
+
+CaseModel read_case(const fs::path& casedir) {
+    if (!fs::is_directory(casedir))
+        throw RunError(casedir.string() + ": no such case folder");
+    const fs::path file = casedir / kCaseFileName;
+    if (!fs::exists(file))
+        throw RunError(casedir.string() + ": not a case folder (no " + kCaseFileName +
+                       "; make one with `surge gencase CASE.xml " + casedir.string() + "`)");
+    try {
+        return read_case_file(file.string());
+    } catch (const RunError&) {
+        throw;
+    } catch (const std::exception& e) {
+        throw RunError(file.string() + ": corrupt case file: " + e.what());
+    }
+}
+
+// One run of the loop: the state that lives between the steps.
+class Session {
+public:
+    explicit Session(const RunOptions& o)
+        : opt_(o), console_(o.console ? o.console : &std::cout),
+          errors_(o.console ? o.console : &std::cerr) {}
+    RunOutcome run();
+
+private:
+    void setup();
+    void start_fresh();
+    void start_from_checkpoint();
+    void log_settings();
+    void write_output();
+    void sample_gauges();
+    void checkpoint();
+    bool output_due() const { return sim_->time() + eps_ >= loop_.next_out_k * tout_; }
+    RunOutcome finish(RunStatus status, int exit_code, const std::string& message);
+    std::string last_part_text() const;
+
+    RunOptions opt_;
+    std::ostream* console_;
+    std::ostream* errors_;
+    fs::path out_;
+    CaseModel model_;
+    std::unique_ptr<Simulation> sim_;
+    std::unique_ptr<RunLog> log_;
+    std::unique_ptr<ExcludedLog> excluded_;
+    std::unique_ptr<PvdSeries> pvd_;
+    std::unique_ptr<GaugeRecorder> gauges_;   // out/gauges/NAME.csv (run_gauges.hpp)
+    std::unique_ptr<FloatingLog> floating_;   // out/floating.csv (floating_record.hpp)
+    LoopState loop_;
+    double tmax_ = 0, tout_ = 0, eps_ = 0;
+    int threads_ = 1;
+    std::size_t particles0_ = 0, fluid0_ = 0;
+    std::uint64_t steps0_ = 0, pairs0_ = 0;
+    double t0_ = 0;
+    int parts_written_ = 0;
+    std::string started_utc_;
+    std::unique_ptr<Progress> progress_;
+    fs::path moved_aside_;
+    std::vector<int> dropped_parts_;
+};
+
+void Session::setup() {
+    model_ = read_case(opt_.casedir);
+    loop_.case_config = config_to_json(model_).dump();
+    if (opt_.tmax) model_.parameters.time_max = *opt_.tmax;
+    if (opt_.tout) model_.parameters.time_out = *opt_.tout;
+    tmax_ = model_.parameters.time_max;
+    tout_ = model_.parameters.time_out;
+    if (!(tout_ > 0) || !std::isfinite(tout_))
+        throw RunError("TimeOut must be > 0 (got " + fmt("%g", tout_) + "; set --tout)");
+    if (!(tmax_ >= 0) || !std::isfinite(tmax_))
+        throw RunError("TimeMax must be >= 0 (got " + fmt("%g", tmax_) + "; set --tmax)");
+
+    threads_ = opt_.threads > 0 ? opt_.threads : omp_get_num_procs();
+    omp_set_num_threads(threads_);
+
+    out_ = opt_.casedir / kOutDirName;
+    const fs::path ckpt = out_ / kCheckpointFileName;
+    if (opt_.restart && !fs::exists(ckpt))
+        throw RunError(ckpt.string() + ": no checkpoint to restart from (run without --restart "
+                                       "to start fresh)");
+    sim_ = opt_.make_simulation ? opt_.make_simulation(model_) : Simulation::create(model_);
+    if (!sim_) throw RunError("the solver could not be set up for this case");
+    if (opt_.restart) {
+        start_from_checkpoint();
+    } else {
+        moved_aside_ = move_old_output_aside(out_);
+        std::error_code ec;
+        fs::create_directories(out_, ec);
+        if (ec) throw RunError(out_.string() + ": cannot create folder: " + ec.message());
+        start_fresh();
+    }
+}
+
+void Session::start_fresh() {
+    log_ = std::make_unique<RunLog>(out_ / "run.log", console_, errors_);
+    excluded_ = std::make_unique<ExcludedLog>(out_ / "excluded.csv");
+    pvd_ = std::make_unique<PvdSeries>(out_ / "parts.pvd");
+    gauges_ = std::make_unique<GaugeRecorder>(model_, out_ / "gauges", tout_, std::nullopt);
+    if (!sim_->floating_records().empty())
+        floating_ = std::make_unique<FloatingLog>(out_ / "floating.csv", nullptr);
+    loop_.tout = tout_;
+    eps_ = 1e-9 * tout_;
+    loop_.next_out_k = 0;
+    loop_.next_out_index = 0;
+}
+
+void Session::start_from_checkpoint() {
+    const fs::path ckpt = out_ / kCheckpointFileName;
+    const std::string config = loop_.case_config;
+    loop_ = read_checkpoint(ckpt, *sim_);
+    if (loop_.case_config != config)
+        throw RunError(ckpt.string() + ": written for a different case.h5 (the case was "
+                                       "regenerated?); run without --restart to start fresh");
+    if (opt_.tout && *opt_.tout != loop_.tout)
+        throw RunError("--tout " + fmt("%g", *opt_.tout) + " differs from the TimeOut of the run "
+                       "being restarted (" + fmt("%g", loop_.tout) + "); leave it out");
+    tout_ = loop_.tout;
+    eps_ = 1e-9 * tout_;
+    // Part files numbered from the checkpoint on were written after it (a run killed
+    // between a part file and its checkpoint): the rerun makes them again.
+    for (int k = loop_.next_out_index;; ++k) {
+        const fs::path h5 = out_ / (part_stem(k) + ".h5"), vtu = out_ / (part_stem(k) + ".vtu");
+        if (!fs::exists(h5) && !fs::exists(vtu)) break;
+        fs::remove(h5);
+        fs::remove(vtu);
+        dropped_parts_.push_back(k);
+    }
+    log_ = std::make_unique<RunLog>(out_ / "run.log", console_, errors_);
+    excluded_ = std::make_unique<ExcludedLog>(out_ / "excluded.csv", loop_.excluded_bytes);
+    pvd_ = std::make_unique<PvdSeries>(out_ / "parts.pvd");
+    std::vector<std::pair<double, std::string>> entries;
+    for (const auto& [t, k] : loop_.pvd) entries.emplace_back(t, part_stem(k) + ".vtu");
+    pvd_->set(std::move(entries));
+    gauges_ = std::make_unique<GaugeRecorder>(model_, out_ / "gauges", tout_, sim_->time());
+    if (!sim_->floating_records().empty()) {
+        const double t = sim_->time();
+        floating_ = std::make_unique<FloatingLog>(out_ / "floating.csv", &t);
+    }
+    if (opt_.vtk) pvd_->rewrite();
+}
+
+void Session::log_settings() {
+    const auto& c = model_.constants;
+    const auto& p = model_.parameters;
+    log_->line(std::string("surge run ") + SURGE_VERSION + "  case " + opt_.casedir.string() +
+               (opt_.restart ? "  (restart)" : "") + "  started " + started_utc_);
+    if (!moved_aside_.empty())
+        log_->line("note: the previous output was moved to " + moved_aside_.string() +
+                   " (nothing was deleted)");
+    for (int k : dropped_parts_)
+        log_->line("note: removed " + part_stem(k) + " (written after the checkpoint; remade)");
+    if (opt_.restart)
+        log_->line("restart from " + (out_ / kCheckpointFileName).string() + " at t = " +
+                   fmt("%.9g", sim_->time()) + " s, step " +
+                   std::to_string(sim_->counters().steps));
+    std::ostringstream s;
+    s << "  " << model_.dim << "-D, " << sim_->particle_count() << " particles ("
+      << sim_->fluid_count() << " fluid), dp " << model_.dp << " m, h " << c.h << " m, c0 "
+      << c.cs0 << " m/s\n"
+      << "  TimeMax " << tmax_ << " s, TimeOut " << tout_ << " s, threads " << threads_
+      << (opt_.vtk ? "" : ", no VTK output") << "\n"
+      << "  StepAlgorithm " << p.step_algorithm << ", Kernel " << p.kernel << ", Boundary "
+      << p.boundary << ", ViscoTreatment " << p.visco_treatment << " (" << p.visco
+      << "), DensityDT " << p.density_dt << " (" << p.density_dt_value << "), CFL "
+      << c.cflnumber << ", DtFixed " << p.dt_fixed << ", CoefDtMin " << p.coef_dt_min
+      << ", RhopOut [" << p.rhop_out_min << ", " << p.rhop_out_max << "], PartsOutMax "
+      << p.parts_out_max;
+    log_->line(s.str());
+}
+
+void Session::write_output() {
+    const Snapshot s = sim_->snapshot();
+    const int index = loop_.next_out_index;
+    const std::string stem = part_stem(index);
+    PartInfo info;
+    info.index = index;
+    info.step = sim_->counters().steps;
+    info.dim = model_.dim;
+    info.case_name = model_.name;
+    write_part_h5(out_ / (stem + ".h5"), s, info);
+    if (floating_) floating_->append(s.time, sim_->floating_records());
+    if (opt_.vtk) {
+        write_part_vtu(out_ / (stem + ".vtu"), s);
+        pvd_->add(s.time, stem + ".vtu");
+        loop_.pvd.emplace_back(s.time, index);
+    }
+    loop_.last_part_index = index;
+    loop_.last_part_time = s.time;
+    loop_.next_out_index = index + 1;
+    ++parts_written_;
+    // Skip output times a long step jumped over: one part per step at most.
+    loop_.next_out_k = static_cast<long long>(std::floor((sim_->time() + eps_) / tout_)) + 1;
+    checkpoint();
+}
+
+// Gauges read a snapshot only at the steps where one of them is due.
+void Session::sample_gauges() {
+    if (gauges_ && !gauges_->empty() && gauges_->due(sim_->time())) gauges_->sample(sim_->snapshot());
+}
+
+void Session::checkpoint() {
+    loop_.excluded_bytes = excluded_->bytes();
+    const double wall = progress_ ? progress_->elapsed_s() : 0;
+    LoopState saved = loop_;
+    saved.wall_seconds_before = loop_.wall_seconds_before + wall;
+    write_checkpoint(out_ / kCheckpointFileName, *sim_, saved);
+}
+
+std::string Session::last_part_text() const {
+    if (loop_.last_part_index < 0) return "none written";
+    return (out_ / (part_stem(loop_.last_part_index) + ".h5")).string() + " (t = " +
+           fmt("%.6g", loop_.last_part_time) + " s)";
+}
+
+RunOutcome Session::finish(RunStatus status, int exit_code, const std::string& message) {
+    RunOutcome r;
+    r.status = status;
+    r.exit_code = exit_code;
+    r.message = message;
+    RunSummary& m = r.summary;
+    const Counters& c = sim_->counters();
+    m.case_name = model_.name;
+    m.status = to_string(status);
+    m.message = message;
+    m.restarted = opt_.restart;
+    m.threads = threads_;
+    m.particles = particles0_;
+    m.particles_final = sim_->particle_count();
+    m.fluid_final = sim_->fluid_count();
+    m.steps = c.steps;
+    m.steps_this_run = c.steps - steps0_;
+    m.time_start = t0_;
+    m.simulated_seconds = sim_->time();
+    m.wall_seconds = progress_ ? progress_->elapsed_s() : 0;
+    m.wall_seconds_total = loop_.wall_seconds_before + m.wall_seconds;
+    m.pair_interactions_this_run = c.pair_interactions - pairs0_;
+    m.dtmin_steps = c.dtmin_steps;
+    m.excluded = c.excluded;
+    m.parts_written = parts_written_;
+    m.peak_memory_bytes = peak_rss_bytes();
+    m.solver_memory_bytes = sim_->memory_bytes();
+    m.started_utc = started_utc_;
+    m.finished_utc = utc_now();
+    m.derive();
+    // A failure's message comes last, where the eye lands; a success's first.
+    if (status != RunStatus::Failed) log_->line(message);
+    std::ostringstream s;
+    s << "  " << m.steps_this_run << " steps (" << m.steps << " in all), simulated "
+      << fmt("%.6g", m.time_start) << " -> " << fmt("%.6g", m.simulated_seconds) << " s, wall "
+      << format_duration(m.wall_seconds) << "\n"
+      << "  throughput: " << fmt("%.4g", m.particle_steps_per_second) << " particle-steps/s, "
+      << fmt("%.4g", m.pair_interactions_per_second) << " pair interactions/s, " << threads_
+      << " thread(s), " << m.particles << " particles\n"
+      << "  dtmin steps " << m.dtmin_steps << ", excluded " << m.excluded << ", peak memory "
+      << fmt("%.1f", m.peak_memory_bytes / 1048576.0) << " MiB, solver memory "
+      << fmt("%.1f", m.memory_per_particle_bytes) << " bytes/particle";
+    log_->line(s.str());
+    if (status == RunStatus::Failed) log_->error("surge run: error: " + message);
+    m.write(out_ / "run_summary.json");
+    return r;
+}
+
+RunOutcome Session::run() {
+    started_utc_ = utc_now();
+    setup();
+    StopSignals signals;
+    particles0_ = sim_->particle_count();
+    fluid0_ = sim_->fluid_count();
+    steps0_ = sim_->counters().steps;
+    pairs0_ = sim_->counters().pair_interactions;
+    t0_ = sim_->time();
+    log_settings();
+    progress_ = std::make_unique<Progress>(t0_, steps0_, tmax_, particles0_,
+                                           opt_.progress_interval_s);
+    try {
+        if (!opt_.restart) {
+            sample_gauges();
+            write_output();   // part_0000: the initial state
+            log_->line("[" + part_stem(0) + "] " + progress_->line(sim_->time(), steps0_, 0));
+        }
+        while (sim_->time() + eps_ < tmax_) {
+            if (signals.requested()) break;
+            try {
+                sim_->advance();
+            } catch (const BlowUp& e) {
+                excluded_->append(sim_->take_excluded());   // those that went in that step
+                return finish(RunStatus::Failed, 1,
+                              "blow-up at step " + std::to_string(e.step) + " (t = " +
+                                  fmt("%.9g", sim_->time()) + " s), particle id " +
+                                  std::to_string(e.particle_id) + ": " + e.what() +
+                                  "; last good part file: " + last_part_text());
+            }
+            const auto gone = sim_->take_excluded();
+            excluded_->append(gone);
+            if (fluid0_ > 0 && sim_->fluid_count() == 0) {
+                const std::string who =
+                    gone.empty() ? std::string("?") : std::to_string(gone.back().id);
+                return finish(RunStatus::Failed, 1,
+                              "blow-up at step " + std::to_string(sim_->counters().steps) +
+                                  " (t = " + fmt("%.9g", sim_->time()) +
+                                  " s): all fluid particles excluded (last: particle id " + who +
+                                  ", see excluded.csv); last good part file: " + last_part_text());
+            }
+            if (opt_.stop_after_steps && sim_->counters().steps - steps0_ >= opt_.stop_after_steps)
+                StopSignals::request(SIGINT);
+            sample_gauges();
+            if (output_due()) {
+                const int index = loop_.next_out_index;
+                write_output();
+                log_->line("[" + part_stem(index) + "] " +
+                           progress_->line(sim_->time(), sim_->counters().steps, sim_->last_dt()));
+            } else if (progress_->due()) {
+                log_->line(progress_->line(sim_->time(), sim_->counters().steps, sim_->last_dt()));
+            }
+        }
+        checkpoint();   // the final (or interrupted) state, so a run can be extended
+        if (signals.requested() && sim_->time() + eps_ < tmax_) {
+            const int sig = signals.signal_number();
+            return finish(RunStatus::Interrupted, 128 + sig,
+                          std::string("interrupted by ") + signal_name(sig) + " at step " +
+                              std::to_string(sim_->counters().steps) + " (t = " +
+                              fmt("%.9g", sim_->time()) + " s); checkpoint written to " +
+                              (out_ / kCheckpointFileName).string() + "; continue with `surge run " +
+                              opt_.casedir.string() + " --restart`");
+        }
+        return finish(RunStatus::Finished, 0,
+                      "finished at t = " + fmt("%.9g", sim_->time()) + " s, step " +
+                          std::to_string(sim_->counters().steps));
+    } catch (const std::exception& e) {
+        // Output failures (disk full, ...): say so, keep what was written.
+        return finish(RunStatus::Failed, 1,
+                      std::string(e.what()) + " (at step " +
+                          std::to_string(sim_->counters().steps) + "; last good part file: " +
+                          last_part_text() + ")");
+    }
+}
+
+}  // namespace
+
+RunOutcome run_case(const RunOptions& options) {
+    Session s(options);
+    return s.run();
+}
+
+}  // namespace surge::solver

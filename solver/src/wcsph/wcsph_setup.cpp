@@ -1,0 +1,199 @@
+// Wcsph: set-up from the case, particle storage and sorting.
+#include "surge/core/errors.hpp"
+#include "surge/solver/wcsph/wcsph.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <limits>
+
+namespace surge::solver {
+
+template <int D>
+Vec3 Wcsph<D>::to3(const VecN<D, double>& p) const {
+    if constexpr (D == 2) return {p[0], plane_y_, p[1]};
+    else return {p[0], p[1], p[2]};
+}
+template <int D>
+VecN<D, double> Wcsph<D>::fromd(const Vec3& p) const {
+    VecN<D, double> r;
+    for (int k = 0; k < D; ++k) r[k] = p[axis_of<D>(k)];
+    return r;
+}
+
+template <int D>
+Wcsph<D>::Wcsph(const CaseModel& model) {
+    const Constants& cst = model.constants;
+    const Parameters& par = model.parameters;
+    const double dp = model.dp;
+    if (!(dp > 0)) throw RunError("case '" + model.name + "': dp must be positive");
+    // Resolved constants, computed here when the case left them at 0 (DESIGN.md §3).
+    const double g = cst.gravity.norm();
+    double h = cst.h > 0 ? cst.h : (cst.hdp > 0 ? cst.hdp * dp : cst.coefh * std::sqrt(D * dp * dp));
+    double c0 = cst.cs0 > 0 ? cst.cs0 : cst.speedsound;
+    if (!(c0 > 0)) {
+        const double ss = cst.speedsystem > 0 ? cst.speedsystem : std::sqrt(g * cst.hswl);
+        c0 = cst.coefsound * ss;
+    }
+    if (!(c0 > 0)) throw RunError("case '" + model.name + "': speed of sound is not positive");
+    const double b = cst.b > 0 ? cst.b : c0 * c0 * cst.rhop0 / cst.gamma;
+    const double mvol = std::pow(dp, D);
+    ph_.h = float(h);
+    ph_.support2 = float(4 * h * h);
+    ph_.eta2 = float(0.01 * h * h);
+    ph_.c0 = float(c0);
+    ph_.rho0 = float(cst.rhop0);
+    ph_.mass_fluid = float(cst.massfluid > 0 ? cst.massfluid : cst.rhop0 * mvol);
+    ph_.mass_bound = float(cst.massbound > 0 ? cst.massbound : cst.rhop0 * mvol);
+    if (par.visco_treatment < 1 || par.visco_treatment > 3)
+        throw RunError("execution/parameters ViscoTreatment=" + std::to_string(par.visco_treatment) +
+                       " (expected 1 artificial, 2 laminar+SPS or 3 laminar)");
+    if (par.visco_treatment == 2)
+        throw RunError("execution/parameters ViscoTreatment=2: the SPS turbulence model is not "
+                       "supported yet (use 1 artificial or 3 laminar)");
+    ph_.viscosity = Viscosity(par.visco_treatment);
+    ph_.visco = float(par.visco);
+    ph_.visco_bound_factor = float(par.visco_bound_factor);
+    if (par.density_dt < 0 || par.density_dt > 3)
+        throw RunError("execution/parameters DensityDT=" + std::to_string(par.density_dt) +
+                       " (expected 0..3)");
+    ph_.ddt = par.density_dt;
+    ph_.ddt_coef = float(2 * par.density_dt_value * h * c0);
+    ph_.ddt_gz = float(cst.rhop0 * g / b);
+    ph_.inv_gamma = float(1 / cst.gamma);
+    ph_.ddt_series = double(ph_.ddt_gz) * 2 * h <= 1e-2;
+    for (int k = 0; k < D; ++k) ph_.gravity[k] = float(cst.gravity[axis_of<D>(k)]);
+    ph_.eos = TaitEos(cst.rhop0, b, cst.gamma);
+
+    if (par.kernel != 1 && par.kernel != 2)
+        throw RunError("execution/parameters Kernel=" + std::to_string(par.kernel) +
+                       " (expected 1 cubic spline or 2 Wendland)");
+    kernel_ = par.kernel;
+    if (par.step_algorithm != 1 && par.step_algorithm != 2)
+        throw RunError("execution/parameters StepAlgorithm=" + std::to_string(par.step_algorithm) +
+                       " (expected 1 Verlet or 2 Symplectic)");
+    step_algorithm_ = par.step_algorithm;
+    verlet_steps_ = std::max(1, par.verlet_steps);
+    if (par.boundary != 1 && par.boundary != 2)
+        throw RunError("execution/parameters Boundary=" + std::to_string(par.boundary) +
+                       " (expected 1 DBC or 2 mDBC)");
+    mdbc_ = par.boundary == 2;
+    wall_pressure_ = par.ft_wall_pressure != 0;
+    // SlipMode 2 and 3 (mDBC with the wall velocity mirrored from the ghost node) are not
+    // supported: a trial of 3 blew up next to a boulder resting on the slope (docs/decisions.md).
+    if (par.slip_mode != 1)
+        throw RunError("execution/parameters SlipMode=" + std::to_string(par.slip_mode) +
+                       ": only SlipMode 1 (the wall's own velocity) is supported; for walls "
+                       "without viscous drag use ViscoBoundFactor 0");
+    cfl_ = cst.cflnumber;
+    dt_min_ = par.dt_min > 0 ? par.dt_min : par.coef_dt_min * h / c0;
+    dt_fixed_ = par.dt_fixed;
+    dt_ini_ = par.dt_ini > 0 ? par.dt_ini : h / c0;
+    parts_out_max_ = par.parts_out_max;
+    rho_out_min_ = float(par.rhop_out_min);
+    rho_out_max_ = float(par.rhop_out_max);
+
+    // Particles and motion tables.
+    const ParticleArrays& in = model.particles;
+    const std::size_t n = in.size();
+    if (in.pos.size() != 3 * n || in.vel.size() != 3 * n || in.rho.size() != n ||
+        in.type.size() != n || in.mk.size() != n || in.normal.size() != 3 * n)
+        throw RunError("case '" + model.name + "': particle arrays of inconsistent length");
+    drivers_ = make_drivers(model);
+    setup_floatings(model);   // floating bodies: one driver each (wcsph_floating.cpp)
+    // Pistons (execution/special/wavepaddles) are drivers from make_drivers too.
+    plane_y_ = n ? in.pos[1] : 0;
+    p_.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        const Vec3 r = in.position(i);
+        p_.pos[i] = fromd(r);
+        for (int k = 0; k < D; ++k) {
+            p_.vel[i][k] = in.vel[3 * i + axis_of<D>(k)];
+            p_.normal[i][k] = in.normal[3 * i + axis_of<D>(k)];
+        }
+        p_.rho[i] = in.rho[i];
+        p_.id[i] = in.id[i];
+        p_.type[i] = in.type[i];
+        p_.mk[i] = in.mk[i];
+        p_.ref[i] = -1;
+        if (in.type[i] == ParticleType::Moving || in.type[i] == ParticleType::Floating)
+            for (std::size_t d = 0; d < drivers_.size(); ++d) {
+                const auto& m = drivers_[d]->mks();
+                if (std::find(m.begin(), m.end(), int(in.mk[i])) == m.end()) continue;
+                p_.ref[i] = std::int32_t(ref_pos0_.size());
+                ref_driver_.push_back(int(d));
+                ref_pos0_.push_back(r);
+                ref_n0_.push_back(in.normal_of(i));
+                break;
+            }
+        if (in.type[i] == ParticleType::Fluid) ++fluid_initial_;
+    }
+    if (step_algorithm_ == 1) {
+        p_.vel_m1 = p_.vel;
+        p_.rho_m1 = p_.rho;
+    }
+
+    // Exclusion domain: the case's, else the particles' bounding box grown by 2h;
+    // the grid covers both.
+    VecN<D, double> lo, hi;
+    for (int k = 0; k < D; ++k) {
+        lo[k] = std::numeric_limits<double>::max();
+        hi[k] = -lo[k];
+    }
+    for (std::size_t i = 0; i < n; ++i)
+        for (int k = 0; k < D; ++k) {
+            lo[k] = std::min(lo[k], p_.pos[i][k]);
+            hi[k] = std::max(hi[k], p_.pos[i][k]);
+        }
+    bool dom_ok = true;
+    for (int k = 0; k < D; ++k) {
+        dom_lo_[k] = model.domain.min[axis_of<D>(k)];
+        dom_hi_[k] = model.domain.max[axis_of<D>(k)];
+        dom_ok = dom_ok && dom_hi_[k] > dom_lo_[k];
+    }
+    if (!dom_ok)
+        for (int k = 0; k < D; ++k) {
+            dom_lo_[k] = lo[k] - 2 * h;
+            dom_hi_[k] = hi[k] + 2 * h;
+        }
+    for (int k = 0; k < D; ++k) {
+        lo[k] = std::min(lo[k], dom_lo_[k]);
+        hi[k] = std::max(hi[k], dom_hi_[k]);
+    }
+    grid_.setup(lo, hi, 2 * h);
+    dt_next_ = dt_fixed_ > 0 ? dt_fixed_ : dt_ini_;
+    gone_.assign(n, 0);
+    sort_and_compact();
+}
+
+// Stable counting sort by (boundary|fluid, cell); particles marked in gone_ are dropped.
+template <int D>
+void Wcsph<D>::sort_and_compact() {
+    const std::size_t n = p_.size();
+    const std::uint32_t nc = grid_.ncells();
+    keys_.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        const std::uint32_t c = grid_.cell_of(p_.pos[i]);
+        keys_[i] = gone_[i] ? 2 * nc : (p_.type[i] == ParticleType::Fluid ? nc + c : c);
+    }
+    grid_.sort(keys_, perm_);
+    p_.permute(perm_, tmp_);
+    const std::size_t m = p_.size();
+    cell_.resize(m);
+    for (std::size_t i = 0; i < m; ++i) cell_[i] = keys_[perm_[i]] % nc;
+    nbound_ = grid_.group_end(0);
+    gone_.assign(m, 0);
+}
+
+template <int D>
+std::size_t Wcsph<D>::memory_bytes() const {
+    auto cap = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
+    return p_.memory_bytes() + grid_.memory_bytes() + cap(cell_) + cap(keys_) + cap(perm_) +
+           tmp_.capacity() + cap(press_) + cap(ar_) + cap(rho0_) + cap(ace_) + cap(vel0_) +
+           cap(pos0_) + cap(gone_) + ref_pos0_.capacity() * 48;
+}
+
+template class Wcsph<2>;
+template class Wcsph<3>;
+
+}  // namespace surge::solver
