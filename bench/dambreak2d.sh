@@ -25,17 +25,5 @@ trap 'rm -rf "$work"' EXIT
 for threads in 2 1; do
     rm -rf "$work/case/out"
     "$surge" run "$work/case" --threads "$threads" --tmax "$tmax" --tout "$tmax" --no-vtk >/dev/null
-    python3 - "$work/case/out/run_summary.json" "$threads" <<'PY'
-import json, sys
-s = json.load(open(sys.argv[1]))
-sim = s["simulated_seconds"]
-wall = s["wall_seconds"]
-steps = s["steps"]
-print(f"threads {sys.argv[2]}: particles {s.get('particles')}, steps {steps}, simulated {sim} s, "
-      f"wall {wall:.1f} s, particle-steps/s {s.get('particle_steps_per_second'):.4g}, "
-      f"pairs/s {s.get('pair_interactions_per_second', 0):.4g}, "
-      f"wall s per simulated s {wall / sim:.0f}, steps per simulated s {steps / sim:.0f}, "
-      f"bytes/particle {s['memory_per_particle_bytes']:.0f} (solver), "
-      f"{s['peak_memory_per_particle_bytes']:.0f} (process peak)")
-PY
+    python3 "$here/summary_line.py" "$work/case/out/run_summary.json" "threads $threads: "
 done

@@ -60,5 +60,9 @@ int main(int argc, char** argv) {
                 double(psteps) / wall, double(c.pair_interactions) / wall,
                 double(c.steps) / sim->time(), wall / sim->time(),
                 double(sim->memory_bytes()) / double(sim->particle_count()));
+    std::printf("phases (wall s):");
+    for (int p = 0; p < int(surge::solver::Phase::Count); ++p)
+        std::printf(" %s %.3f", surge::solver::to_string(surge::solver::Phase(p)), c.phases.seconds[p]);
+    std::printf("\n");
     return 0;
 }

@@ -7,3 +7,8 @@ target_link_libraries(surge_solver PUBLIC surge_core OpenMP::OpenMP_CXX PkgConfi
 # The SPH pair loop is vectorised only when sqrt need not set errno (we never read errno;
 # results are unchanged, so bit-identity between thread counts is unaffected).
 target_compile_options(surge_solver PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-fno-math-errno>)
+# The pair loops (wcsph_interact.cpp) may fuse multiply-adds: each particle's rates come from
+# the same code whatever the thread count, so results stay bit-identical for a given binary
+# (the file's header says why the rest of the solver keeps -ffp-contract=off).
+set_source_files_properties(src/wcsph/wcsph_interact.cpp PROPERTIES COMPILE_OPTIONS
+  "$<$<CXX_COMPILER_ID:GNU,Clang>:-ffp-contract=fast;-mprefer-vector-width=512>")

@@ -1,8 +1,12 @@
-// Neighbour search against brute force (2-D and 3-D random points) and mDBC ghost-node
+// Neighbour search against brute force (2-D and 3-D random points, at the sort positions
+// and after a move as in the symplectic corrector) and mDBC ghost-node
 // extrapolation exact for a linear density field (issue 3, acceptance 3).
 #include "surge/solver/sph/kernels.hpp"
 #include "surge/solver/boundaries/mdbc.hpp"
 #include "surge/solver/sph/neighbour_grid.hpp"
+#include "surge/solver/sph/particles.hpp"
+
+#include <omp.h>
 
 #include <gtest/gtest.h>
 
@@ -15,8 +19,11 @@ using namespace surge::solver;
 
 namespace {
 
+// Points sorted into the grid, then moved by up to `move` each (as the symplectic
+// predictor moves particles after the sort): with the drift set to the largest move, the
+// search must find exactly the pairs within the support at the moved positions.
 template <int D>
-void check_search(unsigned seed) {
+void check_search(unsigned seed, double move) {
     std::mt19937 gen(seed);
     std::uniform_real_distribution<double> u(0.0, 1.0);
     const double h = 0.037, support = 2 * h;
@@ -27,6 +34,7 @@ void check_search(unsigned seed) {
     // A few points outside the grid box test the clamping of edge cells.
     pts[0][0] = -0.05;
     pts[1][D - 1] = 0.65;
+    pts[2][0] = 1.04;
     VecN<D, double> lo, hi;
     for (int k = 0; k < D; ++k) {
         lo[k] = 0;
@@ -38,20 +46,53 @@ void check_search(unsigned seed) {
     std::vector<std::uint32_t> keys(n), perm;
     for (std::size_t i = 0; i < n; ++i) keys[i] = (i % 2) * grid.ncells() + grid.cell_of(pts[i]);
     ASSERT_EQ(grid.sort(keys, perm), n);
-    std::vector<VecN<D, double>> sorted(n);
-    for (std::size_t i = 0; i < n; ++i) sorted[i] = pts[perm[i]];
     // Sorted order is by key and stable.
     for (std::size_t i = 1; i < n; ++i) {
         ASSERT_LE(keys[perm[i - 1]], keys[perm[i]]);
-        if (keys[perm[i - 1]] == keys[perm[i]]) ASSERT_LT(perm[i - 1], perm[i]);
+        if (keys[perm[i - 1]] == keys[perm[i]]) {
+            ASSERT_LT(perm[i - 1], perm[i]);
+        }
     }
-    std::size_t pairs = 0;
+    std::vector<VecN<D, double>> sorted(n);
+    double drift = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        sorted[i] = pts[perm[i]];
+        double d2 = 0;
+        for (int k = 0; k < D; ++k) {
+            const double e = move * (2 * u(gen) - 1) / std::sqrt(double(D));
+            sorted[i][k] += e;
+            d2 += e * e;
+        }
+        drift = std::max(drift, std::sqrt(d2));
+    }
+    // The drift matters: with the sort-time radius the moved pairs are not all found.
+    if (move > 0) {
+        std::size_t missed = 0;
+        for (std::size_t a = 0; a < n; ++a) {
+            std::size_t found = 0, expect = 0;
+            for (int g = 0; g < 2; ++g)
+                grid.for_each_range(sorted[a], g, [&](std::uint32_t f, std::uint32_t l) {
+                    for (std::uint32_t b = f; b < l; ++b) {
+                        double r2 = 0;
+                        for (int k = 0; k < D; ++k) r2 += (sorted[a][k] - sorted[b][k]) * (sorted[a][k] - sorted[b][k]);
+                        found += r2 < support * support && b != a;
+                    }
+                });
+            for (std::uint32_t b = 0; b < n; ++b) {
+                double r2 = 0;
+                for (int k = 0; k < D; ++k) r2 += (sorted[a][k] - sorted[b][k]) * (sorted[a][k] - sorted[b][k]);
+                expect += r2 < support * support && b != a;
+            }
+            missed += expect - found;
+        }
+        EXPECT_GT(missed, 0u);
+    }
+    grid.set_drift(drift);
+    std::size_t pairs = 0, moved_pairs = 0;
     for (std::size_t a = 0; a < n; ++a) {
         std::set<std::uint32_t> found, expect;
-        int c[D];
-        grid.coords_of(sorted[a], c);
         for (int g = 0; g < 2; ++g)
-            grid.for_each_range(c, g, [&](std::uint32_t f, std::uint32_t l) {
+            grid.for_each_range(sorted[a], g, [&](std::uint32_t f, std::uint32_t l) {
                 for (std::uint32_t b = f; b < l; ++b) {
                     double r2 = 0;
                     for (int k = 0; k < D; ++k) r2 += (sorted[a][k] - sorted[b][k]) * (sorted[a][k] - sorted[b][k]);
@@ -59,20 +100,68 @@ void check_search(unsigned seed) {
                 }
             });
         for (std::uint32_t b = 0; b < n; ++b) {
-            double r2 = 0;
-            for (int k = 0; k < D; ++k) r2 += (sorted[a][k] - sorted[b][k]) * (sorted[a][k] - sorted[b][k]);
-            if (r2 < support * support && b != a) expect.insert(b);
+            double r2 = 0, r2_sort = 0;
+            for (int k = 0; k < D; ++k) {
+                r2 += (sorted[a][k] - sorted[b][k]) * (sorted[a][k] - sorted[b][k]);
+                const double e = pts[perm[a]][k] - pts[perm[b]][k];
+                r2_sort += e * e;
+            }
+            if (r2 < support * support && b != a) {
+                expect.insert(b);
+                moved_pairs += r2_sort >= support * support;
+            }
         }
         ASSERT_EQ(found, expect) << "particle " << a;
         pairs += expect.size();
     }
     EXPECT_GT(pairs, n * (D == 2 ? 20 : 5));   // the test did look at real neighbourhoods
+    // With a move, some pairs are within the support only at the moved positions: those a
+    // search by the sort-time cells alone could miss.
+    if (move > 0) {
+        EXPECT_GT(moved_pairs, 0u);
+    }
+}
+
+// The sort gives the same order with one thread and with several.
+template <int D>
+void check_sort_threads() {
+    std::mt19937 gen(7);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    const std::size_t n = 60000;   // above the sort's parallel threshold
+    VecN<D, double> lo, hi;
+    for (int k = 0; k < D; ++k) {
+        lo[k] = 0;
+        hi[k] = 1;
+    }
+    NeighbourGrid<D> grid;
+    grid.setup(lo, hi, 0.05);
+    std::vector<std::uint32_t> keys(n), p1, p2;
+    for (auto& k : keys) {
+        VecN<D, double> p;
+        for (int c = 0; c < D; ++c) p[c] = u(gen);
+        k = std::uint32_t(u(gen) < 0.1 ? 2 * grid.ncells() : (u(gen) < 0.5 ? 0 : grid.ncells()) + grid.cell_of(p));
+    }
+    const int threads = omp_get_max_threads();
+    omp_set_num_threads(1);
+    const std::size_t k1 = grid.sort(keys, p1);
+    omp_set_num_threads(std::max(2, threads));
+    const std::size_t k2 = grid.sort(keys, p2);
+    omp_set_num_threads(threads);
+    EXPECT_EQ(k1, k2);
+    EXPECT_EQ(p1, p2);
+    EXPECT_LT(k1, n);   // dropped keys are dropped
 }
 
 }  // namespace
 
-TEST(NeighbourGrid, MatchesBruteForce2D) { check_search<2>(1); }
-TEST(NeighbourGrid, MatchesBruteForce3D) { check_search<3>(2); }
+TEST(NeighbourGrid, MatchesBruteForceAtSortPositions2D) { check_search<2>(1, 0.0); }
+TEST(NeighbourGrid, MatchesBruteForceAtSortPositions3D) { check_search<3>(2, 0.0); }
+// Moves of up to 0.15 h: far more than a symplectic half step moves a particle
+// (CFL 0.2 keeps it below ~0.02 h).
+TEST(NeighbourGrid, MatchesBruteForceAtCorrectorPositions2D) { check_search<2>(3, 0.15 * 0.037); }
+TEST(NeighbourGrid, MatchesBruteForceAtCorrectorPositions3D) { check_search<3>(4, 0.15 * 0.037); }
+TEST(NeighbourGrid, SortIndependentOfThreads2D) { check_sort_threads<2>(); }
+TEST(NeighbourGrid, SortIndependentOfThreads3D) { check_sort_threads<3>(); }
 
 namespace {
 
@@ -121,12 +210,16 @@ void check_mdbc_linear() {
     std::vector<std::uint32_t> keys(pos.size()), perm;
     for (std::size_t i = 0; i < pos.size(); ++i) keys[i] = grid.ncells() + grid.cell_of(pos[i]);
     grid.sort(keys, perm);
-    std::vector<VecN<D, double>> sp(pos.size());
-    std::vector<float> sr(pos.size());
+    std::vector<double> sx[D];
+    std::vector<float> sr(pos.size() + kPad, 1.f);
+    for (int q = 0; q < D; ++q) sx[q].assign(pos.size() + kPad, 1e30);
     for (std::size_t i = 0; i < pos.size(); ++i) {
-        sp[i] = pos[perm[i]];
+        for (int q = 0; q < D; ++q) sx[q][i] = pos[perm[i]][q];
         sr[i] = rho[perm[i]];
     }
+    ParticleView<D> pv{};
+    for (int q = 0; q < D; ++q) pv.x[q] = sx[q].data();
+    pv.rho = sr.data();
     // Boundary particles in the 1st and 3rd layer below the wall at z = 0, one tilted normal.
     for (int layer : {0, 2}) {
         VecN<D, double> rb = VecN<D, double>::zero();
@@ -134,7 +227,7 @@ void check_mdbc_linear() {
         rb[D - 1] = -(layer + 0.5) * dp;
         VecN<D, float> nrm = VecN<D, float>::zero();
         nrm[D - 1] = float((layer + 0.5) * dp);
-        const MdbcResult res = mdbc_density<D>(k, ph, grid, sp.data(), sr.data(), rb, nrm);
+        const MdbcResult res = mdbc_density<D>(k, ph, grid, pv, rb, nrm);
         EXPECT_EQ(res.mode, 2);
         // Exact up to float rounding of the sums (1e-7 relative of ~1000) amplified by the
         // conditioning of the system: 1e-3 kg/m^3 is 1e-6 relative.
@@ -143,8 +236,7 @@ void check_mdbc_linear() {
     // No fluid near the ghost node: rho0.
     VecN<D, double> far = VecN<D, double>::zero();
     far[D - 1] = -0.18;
-    const MdbcResult none = mdbc_density<D>(k, ph, grid, sp.data(), sr.data(), far,
-                                            VecN<D, float>::zero());
+    const MdbcResult none = mdbc_density<D>(k, ph, grid, pv, far, VecN<D, float>::zero());
     EXPECT_EQ(none.mode, 0);
     EXPECT_FLOAT_EQ(none.rho, 1000.f);
 }

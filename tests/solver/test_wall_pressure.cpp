@@ -87,8 +87,8 @@ struct Lattice {
         for (std::size_t i = 0; i < all.size(); ++i)
             keys[i] = (all[i].t == ParticleType::Fluid ? grid.ncells() : 0) + grid.cell_of(all[i].r);
         grid.sort(keys, perm);
-        xs.assign(D, std::vector<double>(all.size() + kLanes, 1e9));
-        vs.assign(D, std::vector<float>(all.size() + kLanes, 0.f));
+        xs.assign(D, std::vector<double>(all.size() + kPad, 1e9));
+        vs.assign(D, std::vector<float>(all.size() + kPad, 0.f));
         for (std::uint32_t i : perm) {
             const P& p = all[i];
             pos.push_back(p.r);
@@ -103,9 +103,13 @@ struct Lattice {
                 body.push_back(p.t == ParticleType::Floating ? 0 : -1);
             }
         }
+        rho.resize(rho.size() + kPad, 1.f);     // padding read by the pair loop's lanes
+        press.resize(press.size() + kPad, 0.f);
     }
     ParticleView<D> view() const {
-        ParticleView<D> pv{pos.data(), vel.data(), rho.data(), press.data(), cell.data(), {}, {}};
+        ParticleView<D> pv{};
+        pv.rho = rho.data();
+        pv.press = press.data();
         for (int k = 0; k < D; ++k) {
             pv.x[k] = xs[std::size_t(k)].data();
             pv.v[k] = vs[std::size_t(k)].data();

@@ -3,6 +3,7 @@
 #include "surge/core/case_file.hpp"
 #include "surge/core/errors.hpp"
 #include "surge/solver/run/checkpoint.hpp"
+#include "surge/solver/sph/phase_timer.hpp"
 #include "surge/solver/run/excluded_log.hpp"
 #include "surge/solver/run/part_output.hpp"
 #include "surge/solver/run/progress.hpp"
@@ -107,6 +108,7 @@ private:
     std::unique_ptr<Progress> progress_;
     fs::path moved_aside_;
     std::vector<int> dropped_parts_;
+    PhaseTimes output_time_;   // Phase::Output: part files, checkpoints, gauges
 };
 
 void Session::setup() {
@@ -220,6 +222,7 @@ void Session::log_settings() {
 }
 
 void Session::write_output() {
+    PhaseTimer timer(output_time_, Phase::Output);
     const Snapshot s = sim_->snapshot();
     const int index = loop_.next_out_index;
     const std::string stem = part_stem(index);
@@ -246,6 +249,7 @@ void Session::write_output() {
 
 // Gauges read a snapshot only at the steps where one of them is due.
 void Session::sample_gauges() {
+    PhaseTimer timer(output_time_, Phase::Output);
     if (gauges_ && !gauges_->empty() && gauges_->due(sim_->time())) gauges_->sample(sim_->snapshot());
 }
 
@@ -290,6 +294,8 @@ RunOutcome Session::finish(RunStatus status, int exit_code, const std::string& m
     m.parts_written = parts_written_;
     m.peak_memory_bytes = peak_rss_bytes();
     m.solver_memory_bytes = sim_->memory_bytes();
+    m.phases = c.phases;
+    m.phases[Phase::Output] = output_time_[Phase::Output];
     m.started_utc = started_utc_;
     m.finished_utc = utc_now();
     m.derive();
@@ -364,7 +370,10 @@ RunOutcome Session::run() {
                 log_->line(progress_->line(sim_->time(), sim_->counters().steps, sim_->last_dt()));
             }
         }
-        checkpoint();   // the final (or interrupted) state, so a run can be extended
+        {
+            PhaseTimer timer(output_time_, Phase::Output);
+            checkpoint();   // the final (or interrupted) state, so a run can be extended
+        }
         if (signals.requested() && sim_->time() + eps_ < tmax_) {
             const int sig = signals.signal_number();
             return finish(RunStatus::Interrupted, 128 + sig,

@@ -58,6 +58,17 @@ std::string RunSummary::to_json() const {
     j["solver_memory_bytes"] = solver_memory_bytes;
     j["memory_per_particle_bytes"] = memory_per_particle_bytes;
     j["peak_memory_per_particle_bytes"] = peak_memory_per_particle_bytes;
+    // Wall seconds per phase of the steps and their share of the steps' total: the phases
+    // that do not speed up with threads (bench/README.md) bound the many-core speed.
+    nlohmann::ordered_json ph, share;
+    double sum = 0;
+    for (int p = 0; p < int(Phase::Count); ++p) sum += phases.seconds[p];
+    for (int p = 0; p < int(Phase::Count); ++p) {
+        ph[to_string(Phase(p))] = phases.seconds[p];
+        share[to_string(Phase(p))] = sum > 0 ? phases.seconds[p] / sum : 0.0;
+    }
+    j["phase_seconds"] = ph;
+    j["phase_share"] = share;
     j["started_utc"] = started_utc;
     j["finished_utc"] = finished_utc;
     return j.dump(2) + "\n";

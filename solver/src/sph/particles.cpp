@@ -1,54 +1,85 @@
-// ParticleSoA: storage, permutation and memory count.
+// ParticleSoA: storage, parallel permutation and memory count.
 #include "surge/solver/sph/particles.hpp"
 
 #include <cstring>
 
 namespace surge::solver {
+namespace {
 
+constexpr std::size_t kParallelMin = 4096;
+
+// v[0, m) = old v[perm[0, m)], keeping `extra` entries past m (the padding, rewritten later).
 template <class T>
-static void permute_one(std::vector<T>& v, const std::vector<std::uint32_t>& perm,
-                        std::vector<unsigned char>& tmp) {
+void permute_one(std::vector<T>& v, const std::uint32_t* perm, std::size_t m, std::size_t extra,
+                 std::vector<unsigned char>& tmp) {
     if (v.empty()) return;
-    tmp.resize(perm.size() * sizeof(T));
+    tmp.resize(m * sizeof(T));
     T* out = reinterpret_cast<T*>(tmp.data());
-    for (std::size_t i = 0; i < perm.size(); ++i) out[i] = v[perm[i]];
-    v.resize(perm.size());
-    std::memcpy(v.data(), out, perm.size() * sizeof(T));
+    const T* in = v.data();
+#pragma omp parallel for schedule(static) if (m > kParallelMin)
+    for (std::size_t i = 0; i < m; ++i) out[i] = in[perm[i]];
+    v.resize(m + extra);
+    std::memcpy(v.data(), out, m * sizeof(T));
 }
 
+}  // namespace
+
 template <int D>
-void ParticleSoA<D>::resize(std::size_t n) {
-    pos.resize(n);
-    vel.resize(n);
-    rho.resize(n);
+void ParticleSoA<D>::resize(std::size_t n, std::size_t nb, bool verlet) {
+    for (int k = 0; k < D; ++k) {
+        x[k].resize(n + kPad);
+        v[k].resize(n + kPad);
+    }
+    rho.resize(n + kPad);
     id.resize(n);
     type.resize(n);
     mk.resize(n);
-    normal.resize(n);
-    ref.resize(n);
+    normal.resize(nb);
+    ref.resize(nb);
+    vel_m1.resize(verlet ? n : 0);
+    rho_m1.resize(verlet ? n : 0);
+    pad();
 }
 
 template <int D>
-void ParticleSoA<D>::permute(const std::vector<std::uint32_t>& perm,
+void ParticleSoA<D>::pad() {
+    const std::size_t n = size();
+    for (std::size_t i = n; i < n + kPad; ++i) {
+        for (int k = 0; k < D; ++k) {
+            x[k][i] = 1e30;
+            v[k][i] = 0;
+        }
+        rho[i] = 1;
+    }
+}
+
+template <int D>
+void ParticleSoA<D>::permute(const std::vector<std::uint32_t>& perm, std::size_t nb,
                              std::vector<unsigned char>& tmp) {
-    permute_one(pos, perm, tmp);
-    permute_one(vel, perm, tmp);
-    permute_one(rho, perm, tmp);
-    permute_one(id, perm, tmp);
-    permute_one(type, perm, tmp);
-    permute_one(mk, perm, tmp);
-    permute_one(normal, perm, tmp);
-    permute_one(ref, perm, tmp);
-    permute_one(vel_m1, perm, tmp);
-    permute_one(rho_m1, perm, tmp);
+    const std::size_t m = perm.size();
+    const std::uint32_t* p = perm.data();
+    for (int k = 0; k < D; ++k) {
+        permute_one(x[k], p, m, kPad, tmp);
+        permute_one(v[k], p, m, kPad, tmp);
+    }
+    permute_one(rho, p, m, kPad, tmp);
+    permute_one(id, p, m, 0, tmp);
+    permute_one(type, p, m, 0, tmp);
+    permute_one(mk, p, m, 0, tmp);
+    permute_one(normal, p, nb, 0, tmp);
+    permute_one(ref, p, nb, 0, tmp);
+    permute_one(vel_m1, p, m, 0, tmp);
+    permute_one(rho_m1, p, m, 0, tmp);
+    pad();
 }
 
 template <int D>
 std::size_t ParticleSoA<D>::memory_bytes() const {
-    return pos.capacity() * sizeof(pos[0]) + vel.capacity() * sizeof(vel[0]) +
-           rho.capacity() * 4 + id.capacity() * 4 + type.capacity() + mk.capacity() * 2 +
-           normal.capacity() * sizeof(normal[0]) + ref.capacity() * 4 +
-           vel_m1.capacity() * sizeof(vel[0]) + rho_m1.capacity() * 4;
+    auto cap = [](const auto& a) { return a.capacity() * sizeof(a[0]); };
+    std::size_t b = cap(rho) + cap(id) + cap(type) + cap(mk) + cap(normal) + cap(ref) +
+                    cap(vel_m1) + cap(rho_m1);
+    for (int k = 0; k < D; ++k) b += cap(x[k]) + cap(v[k]);
+    return b;
 }
 
 template struct ParticleSoA<2>;

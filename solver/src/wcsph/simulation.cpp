@@ -11,6 +11,20 @@ const char* to_string(ExclusionReason r) {
         case ExclusionReason::DensityHigh: return "density above RhopOutMax";
         case ExclusionReason::NonFinite: return "non-finite value";
         case ExclusionReason::OutOfDomain: return "out of domain";
+        case ExclusionReason::None: return "none";
+    }
+    return "unknown";
+}
+
+const char* to_string(Phase p) {
+    switch (p) {
+        case Phase::NeighbourSearch: return "neighbour_search";
+        case Phase::Boundary: return "mdbc";
+        case Phase::Interaction: return "interaction";
+        case Phase::Integration: return "integration";
+        case Phase::Bodies: return "bodies";
+        case Phase::Output: return "output";
+        case Phase::Count: break;
     }
     return "unknown";
 }

@@ -10,6 +10,7 @@
 #include "surge/core/errors.hpp"
 #include "surge/solver/bodies/floating_force.hpp"
 #include "surge/solver/schemes/registry.hpp"
+#include "surge/solver/sph/phase_timer.hpp"
 #include "surge/solver/wcsph/wcsph.hpp"
 
 namespace surge::solver {
@@ -36,12 +37,9 @@ void Wcsph<D>::setup_floatings(const CaseModel& model) {
 template <int D>
 void Wcsph<D>::floating_step(double h, bool predictor) {
     if (!floating_) return;
+    PhaseTimer timer(counters_.phases, Phase::Bodies);
     if (predictor) floating_->begin_step();
-    ParticleView<D> pv{p_.pos.data(), p_.vel.data(), hrho_.data(), press_.data(), cell_.data(), {}, {}};
-    for (int k = 0; k < D; ++k) {
-        pv.x[k] = hx_[k].data();
-        pv.v[k] = hv_[k].data();
-    }
+    const ParticleView<D> pv = view();
     with_kernel<D>(kernel_, ph_.h, [&](auto kern) {
         with_scheme(ph_, [&](auto scheme) {
             using Scheme = decltype(scheme);

@@ -15,6 +15,19 @@ std::vector<T> flatten(const std::vector<VecN<D, T>>& v) {
         for (int k = 0; k < D; ++k) out[D * i + k] = v[i][k];
     return out;
 }
+// The first n entries of D component arrays, interleaved per particle.
+template <int D, class T>
+std::vector<T> interleave(const std::vector<T> (&c)[D], std::size_t n) {
+    std::vector<T> out(n * D);
+    for (std::size_t i = 0; i < n; ++i)
+        for (int k = 0; k < D; ++k) out[D * i + k] = c[k][i];
+    return out;
+}
+template <int D, class T>
+void deinterleave(const std::vector<T>& f, std::vector<T> (&c)[D]) {
+    for (std::size_t i = 0; i < f.size() / D; ++i)
+        for (int k = 0; k < D; ++k) c[k][i] = f[D * i + k];
+}
 template <int D, class T>
 std::vector<VecN<D, T>> unflatten(const std::vector<T>& f) {
     std::vector<VecN<D, T>> out(f.size() / D);
@@ -44,9 +57,9 @@ Snapshot Wcsph<D>::snapshot() const {
     for (std::size_t j = 0; j < n; ++j) {
         const std::uint32_t i = order[j];
         s.id[j] = p_.id[i];
-        const Vec3 r = to3(p_.pos[i]);
+        const Vec3 r = to3(p_.pos(i));
         for (int k = 0; k < 3; ++k) s.pos[3 * j + k] = r[k];
-        for (int k = 0; k < D; ++k) s.vel[3 * j + axis_of<D>(k)] = p_.vel[i][k];
+        for (int k = 0; k < D; ++k) s.vel[3 * j + axis_of<D>(k)] = p_.v[k][i];
         s.rho[j] = p_.rho[i];
         s.press[j] = ph_.eos.pressure(p_.rho[i]);
         s.type[j] = p_.type[i];
@@ -61,9 +74,9 @@ template <int D>
 void Wcsph<D>::save_state(h5::File& f, const std::string& group) const {
     f.create_group(group);
     const std::string g = group + "/";
-    f.write(g + "pos", flatten<D>(p_.pos), D);
-    f.write(g + "vel", flatten<D>(p_.vel), D);
-    f.write(g + "rho", p_.rho);
+    f.write(g + "pos", interleave<D>(p_.x, p_.size()), D);
+    f.write(g + "vel", interleave<D>(p_.v, p_.size()), D);
+    f.write(g + "rho", std::vector<float>(p_.rho.begin(), p_.rho.begin() + std::ptrdiff_t(p_.size())));
     f.write(g + "id", p_.id);
     f.write(g + "type", p_.type);
     f.write(g + "mk", p_.mk);
@@ -91,30 +104,44 @@ void Wcsph<D>::load_state(const h5::File& f, const std::string& group) {
     if (sc.size() != 4 || cn.size() != 6 || int(sc[3]) != D || int(cn[5]) != step_algorithm_)
         throw RunError(f.path() + ": solver state under '" + group +
                        "' does not match this case (dimension or StepAlgorithm)");
+    const auto id = f.read<std::uint32_t>(g + "id");
+    const auto type = f.read<ParticleType>(g + "type");
+    const std::size_t n = id.size();
+    std::size_t nb = 0;
+    while (nb < type.size() && type[nb] != ParticleType::Fluid) ++nb;
     ParticleSoA<D> q;
-    q.pos = unflatten<D>(f.read<double>(g + "pos", D));
-    q.vel = unflatten<D>(f.read<float>(g + "vel", D));
-    q.rho = f.read<float>(g + "rho");
-    q.id = f.read<std::uint32_t>(g + "id");
-    q.type = f.read<ParticleType>(g + "type");
-    q.mk = f.read<std::uint16_t>(g + "mk");
-    q.normal = unflatten<D>(f.read<float>(g + "normal", D));
-    q.ref = f.read<std::int32_t>(g + "ref");
+    q.resize(n, nb, step_algorithm_ == 1);
+    const auto pos = f.read<double>(g + "pos", D);
+    const auto vel = f.read<float>(g + "vel", D);
+    const auto rho = f.read<float>(g + "rho");
+    const auto normal = unflatten<D>(f.read<float>(g + "normal", D));
+    const auto ref = f.read<std::int32_t>(g + "ref");
+    bool ok = pos.size() == D * n && vel.size() == D * n && rho.size() == n &&
+              type.size() == n && normal.size() == nb && ref.size() == nb;
+    for (std::size_t i = nb; i < type.size(); ++i) ok = ok && type[i] == ParticleType::Fluid;
+    for (std::int32_t r : ref) ok = ok && r < std::int32_t(ref_pos0_.size());
     if (step_algorithm_ == 1) {
         q.vel_m1 = unflatten<D>(f.read<float>(g + "vel_m1", D));
         q.rho_m1 = f.read<float>(g + "rho_m1");
+        ok = ok && q.vel_m1.size() == n && q.rho_m1.size() == n;
     }
-    const std::size_t n = q.id.size();
-    bool ok = q.pos.size() == n && q.vel.size() == n && q.rho.size() == n && q.type.size() == n &&
-              q.mk.size() == n && q.normal.size() == n && q.ref.size() == n;
-    for (std::int32_t r : q.ref) ok = ok && r < std::int32_t(ref_pos0_.size());
     if (!ok) throw RunError(f.path() + ": solver state under '" + group + "' is inconsistent");
+    deinterleave<D>(pos, q.x);
+    deinterleave<D>(vel, q.v);
+    std::copy(rho.begin(), rho.end(), q.rho.begin());
+    q.id = id;
+    q.type = type;
+    q.mk = f.read<std::uint16_t>(g + "mk");
+    q.normal = normal;
+    q.ref = ref;
+    if (q.mk.size() != n) throw RunError(f.path() + ": solver state under '" + group + "' is inconsistent");
     if (floating_) {
         if (!f.has(g + "floating"))
             throw RunError(f.path() + ": solver state under '" + group + "' has no floating bodies");
         floating_->load(f.read<double>(g + "floating"));
     }
     p_ = std::move(q);
+    nbound_ = nb;
     time_ = sc[0];
     last_dt_ = sc[1];
     dt_next_ = sc[2];

@@ -1,5 +1,6 @@
 // Wcsph: set-up from the case, particle storage and sorting.
 #include "surge/core/errors.hpp"
+#include "surge/solver/sph/phase_timer.hpp"
 #include "surge/solver/wcsph/wcsph.hpp"
 
 #include <algorithm>
@@ -103,24 +104,33 @@ Wcsph<D>::Wcsph(const CaseModel& model) {
     setup_floatings(model);   // floating bodies: one driver each (wcsph_floating.cpp)
     // Pistons (execution/special/wavepaddles) are drivers from make_drivers too.
     plane_y_ = n ? in.pos[1] : 0;
-    p_.resize(n);
-    for (std::size_t i = 0; i < n; ++i) {
+    // Boundary particles first (the solver's order, particles.hpp), each group in case order.
+    std::vector<std::size_t> order;
+    order.reserve(n);
+    for (int fluid = 0; fluid < 2; ++fluid)
+        for (std::size_t i = 0; i < n; ++i)
+            if ((in.type[i] == ParticleType::Fluid) == bool(fluid)) order.push_back(i);
+    std::size_t nb = 0;
+    for (std::size_t i = 0; i < n; ++i) nb += in.type[i] != ParticleType::Fluid;
+    p_.resize(n, nb, step_algorithm_ == 1);
+    for (std::size_t j = 0; j < n; ++j) {
+        const std::size_t i = order[j];
         const Vec3 r = in.position(i);
-        p_.pos[i] = fromd(r);
-        for (int k = 0; k < D; ++k) {
-            p_.vel[i][k] = in.vel[3 * i + axis_of<D>(k)];
-            p_.normal[i][k] = in.normal[3 * i + axis_of<D>(k)];
+        p_.set_pos(j, fromd(r));
+        for (int k = 0; k < D; ++k) p_.v[k][j] = in.vel[3 * i + axis_of<D>(k)];
+        p_.rho[j] = in.rho[i];
+        p_.id[j] = in.id[i];
+        p_.type[j] = in.type[i];
+        p_.mk[j] = in.mk[i];
+        if (j < nb) {
+            for (int k = 0; k < D; ++k) p_.normal[j][k] = in.normal[3 * i + axis_of<D>(k)];
+            p_.ref[j] = -1;
         }
-        p_.rho[i] = in.rho[i];
-        p_.id[i] = in.id[i];
-        p_.type[i] = in.type[i];
-        p_.mk[i] = in.mk[i];
-        p_.ref[i] = -1;
         if (in.type[i] == ParticleType::Moving || in.type[i] == ParticleType::Floating)
             for (std::size_t d = 0; d < drivers_.size(); ++d) {
                 const auto& m = drivers_[d]->mks();
                 if (std::find(m.begin(), m.end(), int(in.mk[i])) == m.end()) continue;
-                p_.ref[i] = std::int32_t(ref_pos0_.size());
+                p_.ref[j] = std::int32_t(ref_pos0_.size());
                 ref_driver_.push_back(int(d));
                 ref_pos0_.push_back(r);
                 ref_n0_.push_back(in.normal_of(i));
@@ -128,10 +138,12 @@ Wcsph<D>::Wcsph(const CaseModel& model) {
             }
         if (in.type[i] == ParticleType::Fluid) ++fluid_initial_;
     }
-    if (step_algorithm_ == 1) {
-        p_.vel_m1 = p_.vel;
-        p_.rho_m1 = p_.rho;
-    }
+    if (step_algorithm_ == 1)
+        for (std::size_t j = 0; j < n; ++j) {
+            p_.vel_m1[j] = p_.vel(j);
+            p_.rho_m1[j] = p_.rho[j];
+        }
+    nbound_ = nb;
 
     // Exclusion domain: the case's, else the particles' bounding box grown by 2h;
     // the grid covers both.
@@ -142,8 +154,8 @@ Wcsph<D>::Wcsph(const CaseModel& model) {
     }
     for (std::size_t i = 0; i < n; ++i)
         for (int k = 0; k < D; ++k) {
-            lo[k] = std::min(lo[k], p_.pos[i][k]);
-            hi[k] = std::max(hi[k], p_.pos[i][k]);
+            lo[k] = std::min(lo[k], p_.x[k][i]);
+            hi[k] = std::max(hi[k], p_.x[k][i]);
         }
     bool dom_ok = true;
     for (int k = 0; k < D; ++k) {
@@ -167,30 +179,47 @@ Wcsph<D>::Wcsph(const CaseModel& model) {
 }
 
 // Stable counting sort by (boundary|fluid, cell); particles marked in gone_ are dropped.
+// Every part runs in parallel; the order is the unique stable one (neighbour_grid.hpp).
 template <int D>
 void Wcsph<D>::sort_and_compact() {
+    PhaseTimer timer(counters_.phases, Phase::NeighbourSearch);
     const std::size_t n = p_.size();
     const std::uint32_t nc = grid_.ncells();
     keys_.resize(n);
+#pragma omp parallel for schedule(static) if (n > 4096)
     for (std::size_t i = 0; i < n; ++i) {
-        const std::uint32_t c = grid_.cell_of(p_.pos[i]);
+        double r[D];
+        for (int k = 0; k < D; ++k) r[k] = p_.x[k][i];
+        const std::uint32_t c = grid_.cell_of(r);
         keys_[i] = gone_[i] ? 2 * nc : (p_.type[i] == ParticleType::Fluid ? nc + c : c);
     }
     grid_.sort(keys_, perm_);
-    p_.permute(perm_, tmp_);
-    const std::size_t m = p_.size();
-    cell_.resize(m);
-    for (std::size_t i = 0; i < m; ++i) cell_[i] = keys_[perm_[i]] % nc;
+    p_.permute(perm_, nbound_, tmp_);
     nbound_ = grid_.group_end(0);
-    gone_.assign(m, 0);
+    grid_.set_drift(0);
+    gone_.assign(p_.size(), 0);
 }
 
 template <int D>
+ParticleView<D> Wcsph<D>::view() const {
+    ParticleView<D> pv;
+    for (int k = 0; k < D; ++k) {
+        pv.x[k] = p_.x[k].data();
+        pv.v[k] = p_.v[k].data();
+    }
+    pv.rho = p_.rho.data();
+    pv.press = press_.data();
+    return pv;
+}
+
+// Every array the solver holds, per particle or per cell (bench/README.md).
+template <int D>
 std::size_t Wcsph<D>::memory_bytes() const {
     auto cap = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
-    return p_.memory_bytes() + grid_.memory_bytes() + cap(cell_) + cap(keys_) + cap(perm_) +
+    return p_.memory_bytes() + grid_.memory_bytes() + cap(keys_) + cap(perm_) +
            tmp_.capacity() + cap(press_) + cap(ar_) + cap(rho0_) + cap(ace_) + cap(vel0_) +
-           cap(pos0_) + cap(gone_) + ref_pos0_.capacity() * 48;
+           cap(pos0_) + cap(gone_) + cap(facc_) + ref_pos0_.capacity() * sizeof(Vec3) +
+           ref_n0_.capacity() * sizeof(Vec3) + cap(ref_driver_);
 }
 
 template class Wcsph<2>;

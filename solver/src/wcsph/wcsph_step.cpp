@@ -1,10 +1,7 @@
 // Wcsph: one time step (DESIGN.md §3, time integration, dt and exclusion).
 #include "surge/core/errors.hpp"
-#include "surge/solver/boundaries/dbc.hpp"
-#include "surge/solver/boundaries/mdbc.hpp"
-#include "surge/solver/schemes/fluid_rates.hpp"
-#include "surge/solver/schemes/registry.hpp"
 #include "surge/solver/sph/integrators.hpp"
+#include "surge/solver/sph/phase_timer.hpp"
 #include "surge/solver/wcsph/wcsph.hpp"
 
 #include <algorithm>
@@ -17,102 +14,15 @@ namespace surge::solver {
 // (painful on a busy machine) cost more than they save; results are the same either way.
 constexpr std::size_t kParallelMin = 2048;
 
-// Pressure from the EOS, and the component-wise copies the pair loop reads, padded by
-// kLanes particles far away (so a block of lanes may run past the last particle).
+// Pressure from the EOS, padded like the densities (far padding particles have p = 0).
 template <int D>
 void Wcsph<D>::compute_pressure() {
-    const std::size_t n = p_.size(), np = n + kLanes;
-    press_.resize(np);
-    hrho_.resize(np);
-    for (int k = 0; k < D; ++k) {
-        hx_[k].resize(np);
-        hv_[k].resize(np);
-    }
+    const std::size_t n = p_.size();
+    press_.resize(n + kPad);
     const TaitEos eos = ph_.eos;
 #pragma omp parallel for schedule(static) if (n > 2 * kParallelMin)
-    for (std::size_t i = 0; i < n; ++i) {
-        press_[i] = eos.pressure(p_.rho[i]);
-        hrho_[i] = p_.rho[i];
-        for (int k = 0; k < D; ++k) {
-            hx_[k][i] = p_.pos[i][k];
-            hv_[k][i] = p_.vel[i][k];
-        }
-    }
-    for (std::size_t i = n; i < np; ++i) {
-        press_[i] = 0;
-        hrho_[i] = 1;
-        for (int k = 0; k < D; ++k) {
-            hx_[k][i] = 1e30;
-            hv_[k][i] = 0;
-        }
-    }
-}
-
-template <int D>
-void Wcsph<D>::apply_mdbc() {
-    with_kernel<D>(kernel_, ph_.h, [&](auto k) {
-        const std::size_t nb = nbound_;
-#pragma omp parallel for schedule(dynamic, 256) if (p_.size() > kParallelMin)
-        for (std::size_t i = 0; i < nb; ++i)
-            p_.rho[i] = mdbc_density<D>(k, ph_, grid_, p_.pos.data(), p_.rho.data(), p_.pos[i],
-                                        p_.normal[i]).rho;
-    });
-}
-
-// Rates of every particle at the current state: boundary density under DBC, fluid
-// acceleration and density from the case's scheme (schemes/registry.hpp).
-template <int D>
-template <class Kernel, class Scheme>
-typename Wcsph<D>::StepReduce Wcsph<D>::interact_with(const Kernel& k, Scheme) {
-    using Terms = typename Scheme::FluidTerms;
-    const typename Terms::Params params = Scheme::fluid_params(ph_);
-    const std::size_t n = p_.size(), nb = nbound_;
-    ace_.resize(n);
-    ar_.resize(n);
-    ParticleView<D> pv{p_.pos.data(), p_.vel.data(), hrho_.data(), press_.data(),
-                       cell_.data(), {}, {}};
-    for (int c = 0; c < D; ++c) {
-        pv.x[c] = hx_[c].data();
-        pv.v[c] = hv_[c].data();
-    }
-    double ace_max2 = 0;
-    float visc_dt = 0;
-    std::uint64_t pairs = 0;
-    const bool dbc = !mdbc_;
-#pragma omp parallel reduction(max : ace_max2, visc_dt) reduction(+ : pairs) if (n > kParallelMin)
-    {
-        PairStats st;
-        if (dbc) {
-#pragma omp for schedule(dynamic, 512) nowait
-            for (std::size_t i = 0; i < nb; ++i) {
-                ar_[i] = boundary_continuity<D>(k, ph_, grid_, pv, std::uint32_t(i), st);
-                ace_[i] = VecN<D, float>::zero();
-            }
-        }
-#pragma omp for schedule(dynamic, 256)
-        for (std::size_t i = nb; i < n; ++i) {
-            FluidRates<D> r;
-            fluid_rates<D, Kernel, Terms>(k, ph_, params, grid_, pv, std::uint32_t(i), r, st);
-            ace_[i] = r.acc;
-            ar_[i] = r.drho;
-            ace_max2 = std::max(ace_max2, double(norm2(ace_[i])));
-        }
-        visc_dt = std::max(visc_dt, st.visc_dt);
-        pairs += st.pairs;
-    }
-    counters_.pair_interactions += pairs;
-    return {ace_max2, visc_dt};
-}
-
-template <int D>
-typename Wcsph<D>::StepReduce Wcsph<D>::interact() {
-    if (mdbc_) apply_mdbc();
-    compute_pressure();
-    StepReduce red;
-    with_kernel<D>(kernel_, ph_.h, [&](auto k) {
-        with_scheme(ph_, [&](auto scheme) { red = interact_with(k, scheme); });
-    });
-    return red;
+    for (std::size_t i = 0; i < n; ++i) press_[i] = eos.pressure(p_.rho[i]);
+    for (std::size_t i = n; i < n + kPad; ++i) press_[i] = 0;
 }
 
 // Moving boundary particles at the pose of time t (positions, velocities, mDBC normals).
@@ -129,9 +39,9 @@ void Wcsph<D>::place_moving(double t) {
         const Vec3 r = ps.position(ref_pos0_[std::size_t(s)]);
         const Vec3 v = ps.velocity(r);
         const Vec3 nn = ps.rot * ref_n0_[std::size_t(s)];
-        p_.pos[i] = fromd(r);
+        p_.set_pos(i, fromd(r));
         for (int k = 0; k < D; ++k) {
-            p_.vel[i][k] = float(v[axis_of<D>(k)]);
+            p_.v[k][i] = float(v[axis_of<D>(k)]);
             p_.normal[i][k] = float(nn[axis_of<D>(k)]);
         }
     }
@@ -159,45 +69,100 @@ double Wcsph<D>::clamp_dt(double dt) {
 }
 
 template <int D>
-void Wcsph<D>::step_symplectic(double dt) {
-    const std::size_t n = p_.size(), nb = nbound_;
+void Wcsph<D>::save_step_start() {
+    const std::size_t n = p_.size();
     pos0_.resize(n);
     vel0_.resize(n);
     rho0_.resize(n);
-    std::copy(p_.pos.begin(), p_.pos.end(), pos0_.begin());
-    std::copy(p_.vel.begin(), p_.vel.end(), vel0_.begin());
-    std::copy(p_.rho.begin(), p_.rho.end(), rho0_.begin());
+#pragma omp parallel for schedule(static) if (n > kParallelMin)
+    for (std::size_t i = 0; i < n; ++i) {
+        pos0_[i] = p_.pos(i);
+        vel0_[i] = p_.vel(i);
+        rho0_[i] = p_.rho[i];
+    }
+}
+
+// The step starts right after the sort, so pos0_ holds the positions the cells were
+// assigned from.
+template <int D>
+double Wcsph<D>::drift_since_sort() const {
+    const std::size_t n = p_.size();
+    double d2 = 0;
+#pragma omp parallel for schedule(static) reduction(max : d2) if (n > kParallelMin)
+    for (std::size_t i = 0; i < n; ++i) {
+        double s = 0;
+        for (int k = 0; k < D; ++k) {
+            const double e = p_.x[k][i] - pos0_[i][k];
+            s += e * e;
+        }
+        d2 = std::max(d2, s);
+    }
+    return std::sqrt(d2);
+}
+
+template <int D>
+void Wcsph<D>::step_symplectic(double dt) {
+    const std::size_t n = p_.size(), nb = nbound_;
     const float rho0 = ph_.rho0;
     const bool dbc = !mdbc_;
+    {
+        PhaseTimer timer(counters_.phases, Phase::Integration);
+        save_step_start();
+    }
     // Predictor: forces at n.
     const StepReduce pre = interact();
+    {
+        PhaseTimer timer(counters_.phases, Phase::Integration);
 #pragma omp parallel for schedule(static) if (n > kParallelMin)
-    for (std::size_t i = 0; i < n; ++i) {
-        if (i < nb) {
-            // DBC: density by continuity, never below rho0 (so walls do not attract fluid).
-            if (dbc) p_.rho[i] = std::max(rho0, rho0_[i] + float(0.5 * dt) * ar_[i]);
-            continue;
+        for (std::size_t i = 0; i < n; ++i) {
+            if (i < nb) {
+                // DBC: density by continuity, never below rho0 (so walls do not attract fluid).
+                if (dbc) p_.rho[i] = std::max(rho0, rho0_[i] + float(0.5 * dt) * ar_[i]);
+                continue;
+            }
+            VecN<D, double> r;
+            VecN<D, float> v;
+            symplectic_predict<D>(pos0_[i], vel0_[i], rho0_[i], ace_[i], ar_[i], dt, r, v,
+                                  p_.rho[i]);
+            p_.set_pos(i, r);
+            p_.set_vel(i, v);
         }
-        symplectic_predict<D>(pos0_[i], vel0_[i], rho0_[i], ace_[i], ar_[i], dt, p_.pos[i],
-                              p_.vel[i], p_.rho[i]);
     }
     floating_step(0.5 * dt, true);   // bodies to n+1/2 under F_n (wcsph_floating.cpp)
-    place_moving(time_ + 0.5 * dt);
+    {
+        PhaseTimer timer(counters_.phases, Phase::Integration);
+        place_moving(time_ + 0.5 * dt);
+    }
+    {
+        // Cells stay those of the sort: the search widens by how far particles moved.
+        PhaseTimer timer(counters_.phases, Phase::NeighbourSearch);
+        grid_.set_drift(drift_since_sort());
+    }
     // Corrector: forces at n + 1/2.
     const StepReduce cor = interact();
+    {
+        PhaseTimer timer(counters_.phases, Phase::Integration);
 #pragma omp parallel for schedule(static) if (n > kParallelMin)
-    for (std::size_t i = 0; i < n; ++i) {
-        if (i < nb) {
-            if (dbc)
-                p_.rho[i] = std::max(rho0, symplectic_density(rho0_[i], p_.rho[i], ar_[i], dt));
-            continue;
+        for (std::size_t i = 0; i < n; ++i) {
+            if (i < nb) {
+                if (dbc)
+                    p_.rho[i] = std::max(rho0, symplectic_density(rho0_[i], p_.rho[i], ar_[i], dt));
+                continue;
+            }
+            const float rho_half = p_.rho[i];
+            VecN<D, double> r;
+            VecN<D, float> v;
+            symplectic_correct<D>(pos0_[i], vel0_[i], rho0_[i], rho_half, ace_[i], ar_[i], dt, r,
+                                  v, p_.rho[i]);
+            p_.set_pos(i, r);
+            p_.set_vel(i, v);
         }
-        const float rho_half = p_.rho[i];
-        symplectic_correct<D>(pos0_[i], vel0_[i], rho0_[i], rho_half, ace_[i], ar_[i], dt,
-                              p_.pos[i], p_.vel[i], p_.rho[i]);
     }
     floating_step(dt, false);        // bodies n -> n+1 under F_n+1/2
-    place_moving(time_ + dt);
+    {
+        PhaseTimer timer(counters_.phases, Phase::Integration);
+        place_moving(time_ + dt);
+    }
     dt_next_ = dt_from(pre, cor);
 }
 
@@ -205,6 +170,7 @@ template <int D>
 void Wcsph<D>::step_verlet() {
     const std::size_t n = p_.size(), nb = nbound_;
     const StepReduce red = interact();
+    PhaseTimer timer(counters_.phases, Phase::Integration);
     const double dt = clamp_dt(dt_fixed_ > 0 ? dt_fixed_ : (counters_.steps == 0 ? dt_ini_ : dt_from(red, red)));
     last_dt_ = dt;
     ++verlet_count_;
@@ -213,7 +179,7 @@ void Wcsph<D>::step_verlet() {
     const bool dbc = !mdbc_;
 #pragma omp parallel for schedule(static) if (n > kParallelMin)
     for (std::size_t i = 0; i < n; ++i) {
-        const VecN<D, float> v = p_.vel[i];
+        const VecN<D, float> v = p_.vel(i);
         const float r = p_.rho[i];
         if (i < nb) {
             if (dbc) {
@@ -223,8 +189,12 @@ void Wcsph<D>::step_verlet() {
             }
             continue;
         }
-        verlet_step<D>(euler, p_.vel_m1[i], p_.rho_m1[i], ace_[i], ar_[i], dt, p_.pos[i],
-                       p_.vel[i], p_.rho[i]);
+        VecN<D, double> pos = p_.pos(i);
+        VecN<D, float> vel = v;
+        verlet_step<D>(euler, p_.vel_m1[i], p_.rho_m1[i], ace_[i], ar_[i], dt, pos, vel,
+                       p_.rho[i]);
+        p_.set_pos(i, pos);
+        p_.set_vel(i, vel);
         p_.vel_m1[i] = v;
         p_.rho_m1[i] = r;
     }
@@ -246,45 +216,45 @@ void Wcsph<D>::advance() {
     sort_and_compact();
 }
 
-// Fluid leaving the valid state is removed (DESIGN.md §3, excluded particles).
+// Fluid leaving the valid state is removed (docs/solver.md, excluded particles). The
+// check runs in parallel; the rare excluded particles are then listed in index order.
 template <int D>
 void Wcsph<D>::exclude_and_check() {
+    PhaseTimer timer(counters_.phases, Phase::Integration);
     const std::size_t n = p_.size(), nb = nbound_;
-    for (std::size_t i = 0; i < nb; ++i)
-        if (!std::isfinite(p_.rho[i])) {
-            std::ostringstream os;
-            os << "boundary particle " << p_.id[i] << " has a non-finite density at step "
-               << counters_.steps << " (t=" << time_ << " s)";
-            throw BlowUp(os.str(), counters_.steps, p_.id[i]);
-        }
+    std::size_t bad_bound = n;
     std::size_t gone_now = 0;
-    for (std::size_t i = nb; i < n; ++i) {
-        bool finite = std::isfinite(p_.rho[i]);
-        bool inside = true;
-        for (int k = 0; k < D; ++k) {
-            finite = finite && std::isfinite(p_.pos[i][k]) && std::isfinite(p_.vel[i][k]);
-            inside = inside && p_.pos[i][k] >= dom_lo_[k] && p_.pos[i][k] <= dom_hi_[k];
+#pragma omp parallel for schedule(static) reduction(min : bad_bound) reduction(+ : gone_now) if (n > kParallelMin)
+    for (std::size_t i = 0; i < n; ++i) {
+        if (i < nb) {
+            if (!std::isfinite(p_.rho[i])) bad_bound = std::min(bad_bound, i);
+            continue;
         }
-        ExclusionReason why;
-        if (!finite) why = ExclusionReason::NonFinite;
-        else if (!inside) why = ExclusionReason::OutOfDomain;
-        else if (p_.rho[i] < rho_out_min_) why = ExclusionReason::DensityLow;
-        else if (p_.rho[i] > rho_out_max_) why = ExclusionReason::DensityHigh;
-        else continue;
-        gone_[i] = 1;
+        const ExclusionReason why = exclusion_reason(i);
+        if (why == ExclusionReason::None) continue;
+        gone_[i] = std::uint8_t(1 + int(why));
         ++gone_now;
+    }
+    if (bad_bound < n) {
+        std::ostringstream os;
+        os << "boundary particle " << p_.id[bad_bound] << " has a non-finite density at step "
+           << counters_.steps << " (t=" << time_ << " s)";
+        throw BlowUp(os.str(), counters_.steps, p_.id[bad_bound]);
+    }
+    if (gone_now == 0) return;
+    for (std::size_t i = nb; i < n; ++i) {
+        if (!gone_[i]) continue;
         ExcludedParticle e;
         e.time = time_;
         e.id = p_.id[i];
-        e.position = to3(p_.pos[i]);
+        e.position = to3(p_.pos(i));
         Vec3 v{0, 0, 0};
-        for (int k = 0; k < D; ++k) v[axis_of<D>(k)] = p_.vel[i][k];
+        for (int k = 0; k < D; ++k) v[axis_of<D>(k)] = p_.v[k][i];
         e.velocity = v;
         e.rho = p_.rho[i];
-        e.reason = why;
+        e.reason = ExclusionReason(gone_[i] - 1);
         excluded_.push_back(e);
     }
-    if (gone_now == 0) return;
     counters_.excluded += gone_now;
     const std::size_t fluid_left = n - nb - gone_now;
     if (fluid_initial_ > 0 &&
@@ -298,6 +268,22 @@ void Wcsph<D>::exclude_and_check() {
     }
 }
 
+// Why fluid particle i must go, or None.
+template <int D>
+ExclusionReason Wcsph<D>::exclusion_reason(std::size_t i) const {
+    bool finite = std::isfinite(p_.rho[i]);
+    bool inside = true;
+    for (int k = 0; k < D; ++k) {
+        finite = finite && std::isfinite(p_.x[k][i]) && std::isfinite(p_.v[k][i]);
+        inside = inside && p_.x[k][i] >= dom_lo_[k] && p_.x[k][i] <= dom_hi_[k];
+    }
+    if (!finite) return ExclusionReason::NonFinite;
+    if (!inside) return ExclusionReason::OutOfDomain;
+    if (p_.rho[i] < rho_out_min_) return ExclusionReason::DensityLow;
+    if (p_.rho[i] > rho_out_max_) return ExclusionReason::DensityHigh;
+    return ExclusionReason::None;
+}
+
 template <int D>
 std::vector<ExcludedParticle> Wcsph<D>::take_excluded() {
     std::vector<ExcludedParticle> out;
@@ -305,6 +291,8 @@ std::vector<ExcludedParticle> Wcsph<D>::take_excluded() {
     return out;
 }
 
+template void Wcsph<2>::compute_pressure();
+template void Wcsph<3>::compute_pressure();
 template void Wcsph<2>::advance();
 template void Wcsph<3>::advance();
 template std::vector<ExcludedParticle> Wcsph<2>::take_excluded();

@@ -16,7 +16,7 @@
 namespace surge::solver {
 
 // Why a fluid particle left the simulation (DESIGN.md §3, excluded particles).
-enum class ExclusionReason : std::uint8_t { DensityLow, DensityHigh, NonFinite, OutOfDomain };
+enum class ExclusionReason : std::uint8_t { DensityLow, DensityHigh, NonFinite, OutOfDomain, None };
 const char* to_string(ExclusionReason r);
 
 struct ExcludedParticle {
@@ -41,11 +41,30 @@ struct Snapshot {
     std::size_t size() const { return id.size(); }
 };
 
+// Where the wall time of the steps goes (run_summary.json "phases"; bench/README.md).
+enum class Phase : int {
+    NeighbourSearch,   // cells, the sort and the permutation of every array
+    Boundary,          // mDBC ghost nodes (DBC boundary densities are part of Interaction)
+    Interaction,       // equation of state and the pair loops
+    Integration,       // predictor, corrector, exclusion checks, moving boundaries
+    Bodies,            // floating bodies: fluid forces and ODE
+    Output,            // part files, checkpoints, gauges (timed by the run loop)
+    Count
+};
+const char* to_string(Phase p);
+
+struct PhaseTimes {
+    double seconds[int(Phase::Count)] = {};
+    double& operator[](Phase p) { return seconds[int(p)]; }
+    double operator[](Phase p) const { return seconds[int(p)]; }
+};
+
 struct Counters {
     std::uint64_t steps = 0;
     std::uint64_t dtmin_steps = 0;          // steps whose dt was clamped to dtmin
     std::uint64_t pair_interactions = 0;    // neighbour pairs evaluated (within 2h), summed
     std::uint64_t excluded = 0;
+    PhaseTimes phases;                      // wall seconds per phase in this process (not saved)
 };
 
 // Thrown by advance() on a blow-up: names the step and the particle.

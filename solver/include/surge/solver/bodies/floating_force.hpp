@@ -34,10 +34,9 @@ inline VecN<D, float> floating_particle_acceleration(const Kernel& kern, const P
     CoreSums<D> lanes;
     typename Terms::template Sums<D> sums;
     pairs_with_group<D, Kernel, FluidNeighbours, Terms>(kern, ph, ph.mass_fluid, params, grid,
-                                                        pv, a, self, lanes, sums);
-    VecN<D, float> acc = VecN<D, float>::zero();
-    for (int j = 0; j < kLanes; ++j)
-        for (int k = 0; k < D; ++k) acc[k] += lanes.acc[k][j];
+                                                        pv, self, lanes, sums);
+    VecN<D, float> acc;
+    for (int k = 0; k < D; ++k) acc[k] = lane_sum(lanes.acc[k]);
     return acc;
 }
 

@@ -12,6 +12,7 @@
 #pragma once
 
 #include "surge/solver/sph/neighbour_grid.hpp"
+#include "surge/solver/sph/particle_view.hpp"
 #include "surge/solver/sph/physics.hpp"
 
 #include <Eigen/Dense>
@@ -26,33 +27,30 @@ struct MdbcResult {
     int mode = 0;   // 2 corrected, 1 Shepard, 0 no fluid (rho0)
 };
 
-// Ghost-node density for a boundary particle at rb with normal n. pos/rho of the particles
-// sorted in `grid`; only fluid (group 1) is used.
+// Ghost-node density for a boundary particle at rb with normal n, from the particles
+// sorted in `grid` (pv); only fluid (group 1) is used.
 template <int D, class Kernel>
 inline MdbcResult mdbc_density(const Kernel& kern, const Physics<D>& ph,
-                               const NeighbourGrid<D>& grid, const VecN<D, double>* pos,
-                               const float* rho, const VecN<D, double>& rb,
-                               const VecN<D, float>& n) {
+                               const NeighbourGrid<D>& grid, const ParticleView<D>& pv,
+                               const VecN<D, double>& rb, const VecN<D, float>& n) {
     VecN<D, double> g;
     for (int k = 0; k < D; ++k) g[k] = rb[k] + 2.0 * double(n[k]);
-    int c[D];
-    grid.coords_of(g, c);
     using Mat = Eigen::Matrix<double, D + 1, D + 1>;
     using Vec = Eigen::Matrix<double, D + 1, 1>;
     Mat a = Mat::Zero();
     Vec s = Vec::Zero();
     const float m = ph.mass_fluid;
     bool any = false;
-    grid.for_each_range(c, 1, [&](std::uint32_t first, std::uint32_t last) {
+    grid.for_each_range(g, 1, [&](std::uint32_t first, std::uint32_t last) {
         for (std::uint32_t f = first; f < last; ++f) {
             VecN<D, float> d;
-            for (int k = 0; k < D; ++k) d[k] = float(g[k] - pos[f][k]);
+            for (int k = 0; k < D; ++k) d[k] = float(g[k] - pv.x[k][f]);
             const float r2 = norm2(d);
             if (r2 >= ph.support2) continue;
             any = true;
             const float r = std::sqrt(r2);
             const double w = kern.w(r), fac = kern.fac(r);
-            const double v = double(m) / double(rho[f]);
+            const double v = double(m) / double(pv.rho[f]);
             a(0, 0) += v * w;
             s(0) += double(m) * w;
             for (int i = 0; i < D; ++i) {

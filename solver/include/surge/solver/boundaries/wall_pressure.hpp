@@ -67,10 +67,8 @@ PressureMoments<D> fluid_pressure_moments(const Kernel& kern, const Physics<D>& 
                                           const NeighbourGrid<D>& grid, const ParticleView<D>& pv,
                                           std::uint32_t a, const VecN<D, double>& rc) {
     PressureMoments<D> pm;
-    int c[D];
-    grid.coords_of_cell(pv.cell[a], c);
     const double inv_h = 1.0 / ph.h;
-    grid.for_each_range(c, 1, [&](std::uint32_t f, std::uint32_t l) {
+    grid.for_each_range(pv.pos(a), 1, [&](std::uint32_t f, std::uint32_t l) {
         for (std::uint32_t b = f; b < l; ++b) {
             double r2 = 0;
             for (int k = 0; k < D; ++k) r2 += (pv.x[k][a] - pv.x[k][b]) * (pv.x[k][a] - pv.x[k][b]);
@@ -109,13 +107,11 @@ template <int D, class Kernel>
 void add_wall_pressure(const Kernel& kern, const Physics<D>& ph, const NeighbourGrid<D>& grid,
                        const ParticleView<D>& pv, const ParticleType* type, std::uint32_t a,
                        const WallPressureField<D>& f, VecN<D, float>& acc) {
-    int c[D];
-    grid.coords_of_cell(pv.cell[a], c);
     double ra[D];
     for (int k = 0; k < D; ++k) ra[k] = pv.x[k][a];
     const float pa = f.at(ra);
     const float coef0 = ph.mass_bound / (ph.rho0 * ph.rho0);
-    grid.for_each_range(c, 0, [&](std::uint32_t first, std::uint32_t last) {
+    grid.for_each_range(ra, 0, [&](std::uint32_t first, std::uint32_t last) {
         for (std::uint32_t w = first; w < last; ++w) {
             if (type[w] == ParticleType::Floating) continue;   // bodies meet bodies through ODE
             float dx[D];

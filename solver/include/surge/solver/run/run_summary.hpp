@@ -3,6 +3,7 @@
 #pragma once
 
 #include "surge/core/clock.hpp"
+#include "surge/solver/simulation.hpp"
 
 #include <cstdint>
 #include <filesystem>
@@ -35,6 +36,7 @@ struct RunSummary {
     std::size_t solver_memory_bytes = 0;      // Simulation::memory_bytes()
     double memory_per_particle_bytes = 0;     // solver memory / particles
     double peak_memory_per_particle_bytes = 0;
+    PhaseTimes phases;                        // wall seconds per phase, this run
     std::string started_utc, finished_utc;
 
     // Fills the derived rates from the raw numbers.

@@ -12,12 +12,14 @@ inline void fluid_rates(const Kernel& kern, const Physics<D>& ph,
                         const ParticleView<D>& pv, std::uint32_t a, FluidRates<D>& out,
                         PairStats& st) {
     const PairSelf<D> self = pair_self(pv, a);
+    typename NeighbourGrid<D>::Stencil rows;
+    grid.stencil_of(self.pos, rows);
     CoreSums<D> lanes;
     typename Terms::template Sums<D> sums;
     pairs_with_group<D, Kernel, FluidNeighbours, Terms>(kern, ph, ph.mass_fluid, params, grid,
-                                                        pv, a, self, lanes, sums);
+                                                        rows, pv, self, lanes, sums);
     pairs_with_group<D, Kernel, BoundaryNeighbours, Terms>(kern, ph, ph.mass_bound, params,
-                                                           grid, pv, a, self, lanes, sums);
+                                                           grid, rows, pv, self, lanes, sums);
     st.pairs += finish_rates<D, Terms>(params, lanes, sums, out, st.visc_dt);
     for (int k = 0; k < D; ++k) out.acc[k] += ph.gravity[k];
 }

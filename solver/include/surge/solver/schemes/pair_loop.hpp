@@ -13,6 +13,7 @@
 #include "surge/solver/schemes/term_list.hpp"
 #include "surge/solver/sph/neighbour_grid.hpp"
 #include "surge/solver/sph/particle_view.hpp"
+#include "surge/solver/sph/particles.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -56,16 +57,16 @@ inline PairSelf<D> pair_self(const ParticleView<D>& pv, std::uint32_t a) {
     return s;
 }
 
-// Pairs of a with the neighbours b in [first, last) of group Nb (mass mb).
+static_assert(kLanes <= int(kPad), "a block may read up to kLanes - 1 past the last particle; the padding covers it");
+
+// Pairs of a with the neighbours b in [first, last) of group Nb (mass mb), added to the
+// lane sums L, S (locals of the caller, so that nothing aliases them).
 template <int D, class Kernel, class Nb, class Terms>
-inline void pair_rows(const Kernel& kern, const Physics<D>& ph, float mb,
-                      const typename Terms::Params& params, const ParticleView<D>& pv,
-                      const PairSelf<D>& a, std::uint32_t first, std::uint32_t last,
-                      CoreSums<D>& core, typename Terms::template Sums<D>& sums) {
-    // Everything the loop reads is copied to locals (constants, restrict pointers, the lane
-    // sums): nothing can alias, so the compiler keeps it in registers and vectorises.
-    const Kernel kl = kern;
-    const typename Terms::Params P = params;
+[[gnu::always_inline]] inline void pair_rows(const Kernel& kl, const Physics<D>& ph, float mb,
+                                             const typename Terms::Params& P,
+                                             const ParticleView<D>& pv, const PairSelf<D>& a,
+                                             std::uint32_t first, std::uint32_t last,
+                                             CoreSums<D>& L, typename Terms::template Sums<D>& S) {
     const float s2 = ph.support2, eta2 = ph.eta2;
     // Named pointers per component (an array of pointers defeats the vectoriser).
     const double* __restrict X0 = pv.x[0];
@@ -76,11 +77,9 @@ inline void pair_rows(const Kernel& kern, const Physics<D>& ph, float mb,
     const float* __restrict V2 = pv.v[D - 1];
     const double P0 = a.pos[0], P1 = a.pos[1], P2 = a.pos[D - 1];
     const float VA0 = a.vel[0], VA1 = a.vel[1], VA2 = a.vel[D - 1];
-    const float rhoa = a.rho, pra = a.press;
+    const float rhoa = a.rho, pra = a.press, inv_rhoa = 1.f / a.rho;
     const float* __restrict RHO = pv.rho;
     const float* __restrict PR = pv.press;
-    CoreSums<D> L = core;
-    typename Terms::template Sums<D> S = sums;
     for (std::uint32_t base = first; base < last; base += kLanes) {
         const int nvalid = int(last - base);
         // Block-relative pointers give the vectoriser plain affine accesses.
@@ -108,18 +107,24 @@ inline void pair_rows(const Kernel& kern, const Physics<D>& ph, float mb,
             float vr = q.dv[0] * q.dx[0];
             for (int k = 1; k < D; ++k) vr += q.dv[k] * q.dx[k];
             q.vr = vr;
-            q.eta2 = eta2;
-            q.vr_r2 = vr / (r2 + eta2);
+            q.inv_r2eta = 1.f / (r2 + eta2);
+            q.vr_r2 = vr * q.inv_r2eta;
             q.rhoa = rhoa;
             q.pra = pra;
+            q.inv_rhoa = inv_rhoa;
             q.rhob = rh[j];
             q.prb = pr[j];
-            q.inv_rhob = 1.f / q.rhob;
+            const float sum = rhoa + q.rhob;
+            const float t = 1.f / (q.rhob * sum);
+            q.inv_rhob = t * sum;
+            q.inv_rho_sum = t * q.rhob;
             q.mb = mb;
             PairRates<D> r;
             Terms::template pair<Nb>(P, q, r, S, j);
-            const float mcf = q.in ? mb * r.grad * q.fac : 0.f;
-            for (int k = 0; k < D; ++k) L.acc[k][j] -= mcf * q.dx[k];
+            if constexpr (Terms::adds_grad) {
+                const float mcf = q.in ? mb * r.grad * q.fac : 0.f;
+                for (int k = 0; k < D; ++k) L.acc[k][j] -= mcf * q.dx[k];
+            }
             if constexpr (Terms::adds_acc)
                 for (int k = 0; k < D; ++k) L.acc[k][j] += q.in ? r.acc[k] : 0.f;
             if constexpr (Terms::adds_drho) L.drho[j] += q.in ? r.drho : 0.f;
@@ -127,21 +132,40 @@ inline void pair_rows(const Kernel& kern, const Physics<D>& ph, float mb,
             L.pairs[j] += q.in ? 1 : 0;
         }
     }
+}
+
+// Every pair of particle `self` with its neighbours of group Nb in the rows of `st`
+// (neighbour_grid.hpp), added to the lane sums.
+template <int D, class Kernel, class Nb, class Terms>
+inline void pairs_with_group(const Kernel& kern, const Physics<D>& ph, float mb,
+                             const typename Terms::Params& params, const NeighbourGrid<D>& grid,
+                             const typename NeighbourGrid<D>::Stencil& st,
+                             const ParticleView<D>& pv, const PairSelf<D>& self,
+                             CoreSums<D>& core, typename Terms::template Sums<D>& sums) {
+    // Everything the loop reads is copied to locals (constants, the lane sums): nothing can
+    // alias, so the compiler keeps it in registers and vectorises.
+    const Kernel kl = kern;
+    const typename Terms::Params P = params;
+    CoreSums<D> L = core;
+    typename Terms::template Sums<D> S = sums;
+    const std::uint32_t* b = grid.cell_begin(Nb::group);
+    for (int i = 0; i < st.rows; ++i) {
+        const std::uint32_t first = b[st.c0[i]], last = b[st.c1[i] + 1];
+        if (first < last) pair_rows<D, Kernel, Nb, Terms>(kl, ph, mb, P, pv, self, first, last, L, S);
+    }
     core = L;
     sums = S;
 }
 
-// Every pair of particle a with the neighbours of group Nb in the 3^D cells around it.
+// The same, computing the stencil of `self`.
 template <int D, class Kernel, class Nb, class Terms>
 inline void pairs_with_group(const Kernel& kern, const Physics<D>& ph, float mb,
                              const typename Terms::Params& params, const NeighbourGrid<D>& grid,
-                             const ParticleView<D>& pv, std::uint32_t a, const PairSelf<D>& self,
+                             const ParticleView<D>& pv, const PairSelf<D>& self,
                              CoreSums<D>& core, typename Terms::template Sums<D>& sums) {
-    int c[D];
-    grid.coords_of_cell(pv.cell[a], c);
-    grid.for_each_range(c, Nb::group, [&](std::uint32_t f, std::uint32_t l) {
-        pair_rows<D, Kernel, Nb, Terms>(kern, ph, mb, params, pv, self, f, l, core, sums);
-    });
+    typename NeighbourGrid<D>::Stencil st;
+    grid.stencil_of(self.pos, st);
+    pairs_with_group<D, Kernel, Nb, Terms>(kern, ph, mb, params, grid, st, pv, self, core, sums);
 }
 
 // Reduces the lane sums (fixed order) into particle a's rates; returns its pair count.
@@ -149,17 +173,11 @@ template <int D, class Terms>
 inline std::uint64_t finish_rates(const typename Terms::Params& params, const CoreSums<D>& L,
                                   const typename Terms::template Sums<D>& sums,
                                   FluidRates<D>& out, float& visc_dt) {
-    out.acc = VecN<D, float>::zero();
-    out.drho = 0;
-    std::uint64_t pairs = 0;
-    for (int j = 0; j < kLanes; ++j) {
-        for (int k = 0; k < D; ++k) out.acc[k] += L.acc[k][j];
-        out.drho += L.drho[j];
-        visc_dt = std::max(visc_dt, L.vdt[j]);
-        pairs += std::uint64_t(L.pairs[j]);
-    }
+    for (int k = 0; k < D; ++k) out.acc[k] = lane_sum(L.acc[k]);
+    out.drho = lane_sum(L.drho);
+    visc_dt = std::max(visc_dt, lane_max(L.vdt));
     Terms::finish(params, sums, out);
-    return pairs;
+    return std::uint64_t(lane_sum(L.pairs));
 }
 
 }  // namespace surge::solver

@@ -17,7 +17,8 @@ struct TermList {
     template <int D>
     using Sums = std::tuple<typename Terms::template Sums<D>...>;
     static constexpr std::size_t size = sizeof...(Terms);
-    // Whether any term adds to PairRates::acc / ::drho (else the loop skips applying them).
+    // Whether any term adds to PairRates::grad / ::acc / ::drho (else the loop skips applying them).
+    static constexpr bool adds_grad = (Terms::adds_grad || ...);
     static constexpr bool adds_acc = (Terms::adds_acc || ...);
     static constexpr bool adds_drho = (Terms::adds_drho || ...);
 

@@ -1,20 +1,30 @@
-// Cell grid for the neighbour search (DESIGN.md §3, §4): cells of size 2h (the kernel
-// support), particles reordered by cell with a stable counting sort so that each cell,
-// and each row of three neighbouring cells along x, is one contiguous index range.
+// Cell grid for the neighbour search (docs/solver.md, data layout).
 //
-// Particles are sorted by the key  group * ncells + cell  with group 0 for boundary and
-// 1 for fluid particles, so boundary and fluid neighbours are separate ranges: a boundary
-// particle (DBC continuity, mDBC ghost nodes) visits only fluid, and density diffusion
-// variants can skip boundaries without a test per pair. Keys >= 2*ncells are dropped
-// (excluded particles). Particles outside the grid are clamped to its edge cells, which
-// keeps the search exact (every pair within 2h is still in adjacent cells).
+// Particles are reordered by cell with a stable counting sort on the key
+// group * ncells + cell (group 0 boundary, 1 fluid), so each row of cells along x is one
+// contiguous index range per group: a boundary particle (DBC continuity, mDBC ghost
+// nodes) visits only fluid, and density-diffusion variants skip boundaries without a test
+// per pair. Keys >= 2*ncells are dropped (excluded particles).
+//
+// Cells are support/k wide (k = cells per support, 2 by default) and the search for a
+// point p visits, row by row, only the cells that meet the ball of radius
+// support + drift around p: with cells of h that is ~60 % of the candidates of a 3^D
+// stencil of 2h cells in 2-D and ~35 % in 3-D (docs/decisions.md). `drift` is how far any
+// particle has moved since the sort: cells are assigned at the sort, so a particle b now
+// within `support` of p was within support + drift of p then, and the search stays exact
+// at positions reached after the sort (the symplectic corrector's). Particles outside the
+// grid are clamped into its edge cells, whose slabs extend to infinity for the search.
 #pragma once
 
 #include "surge/solver/sph/vec.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <cstdint>
+#include <stdexcept>
 #include <vector>
 
 namespace surge::solver {
@@ -22,95 +32,207 @@ namespace surge::solver {
 template <int D>
 class NeighbourGrid {
 public:
+    static constexpr int kCellsPerSupport = 2;
+
     NeighbourGrid() = default;
-    // Grid covering [lo, hi] with cells of size `cell` (2h).
-    void setup(const VecN<D, double>& lo, const VecN<D, double>& hi, double cell) {
+    // Grid covering [lo, hi] for a kernel support `support`, cells of support/k.
+    void setup(const VecN<D, double>& lo, const VecN<D, double>& hi, double support,
+               int cells_per_support = kCellsPerSupport) {
         origin_ = lo;
-        inv_cell_ = 1.0 / cell;
+        support_ = support;
+        cell_ = support / cells_per_support;
+        inv_cell_ = 1.0 / cell_;
         ncells_ = 1;
         for (int k = 0; k < D; ++k) {
             n_[k] = std::max(1, int(std::ceil((hi[k] - lo[k]) * inv_cell_)) + 1);
             ncells_ *= std::uint32_t(n_[k]);
         }
         begin_.assign(2 * std::size_t(ncells_) + 1, 0);
+        drift_ = 0;
     }
     std::uint32_t ncells() const { return ncells_; }
     int n(int k) const { return n_[k]; }
+    double cell_size() const { return cell_; }
+    // How far any particle may have moved since the last sort (0 right after it).
+    void set_drift(double d) { drift_ = d; }
+    double drift() const { return drift_; }
+    // The search radius: support + drift, grown by a relative 1e-9 so that rounding in
+    // the slab distances can only add cells.
+    double radius() const { return (support_ + drift_) * (1 + 1e-9); }
 
     int coord(double x, int k) const {
         const double c = std::floor((x - origin_[k]) * inv_cell_);
         if (!(c >= 0)) return 0;   // also catches NaN
         return c >= n_[k] ? n_[k] - 1 : int(c);
     }
-    std::uint32_t cell_of(const VecN<D, double>& p) const {
+    std::uint32_t cell_of(const double* p) const {
         std::uint32_t c = std::uint32_t(coord(p[D - 1], D - 1));
         for (int k = D - 2; k >= 0; --k) c = c * std::uint32_t(n_[k]) + std::uint32_t(coord(p[k], k));
         return c;
     }
-    // The cell containing point p, as coordinates.
-    void coords_of(const VecN<D, double>& p, int* c) const {
-        for (int k = 0; k < D; ++k) c[k] = coord(p[k], k);
-    }
-    void coords_of_cell(std::uint32_t cell, int* c) const {
-        for (int k = 0; k < D; ++k) {
-            c[k] = int(cell % std::uint32_t(n_[k]));
-            cell /= std::uint32_t(n_[k]);
-        }
-    }
+    std::uint32_t cell_of(const VecN<D, double>& p) const { return cell_of(p.v); }
 
     // Stable counting sort of `keys` (values < 2*ncells kept, larger dropped). Fills `perm`
-    // with the old index of each new slot and returns the number of particles kept.
-    std::size_t sort(const std::vector<std::uint32_t>& keys, std::vector<std::uint32_t>& perm) {
-        const std::size_t nk = 2 * std::size_t(ncells_);
-        std::fill(begin_.begin(), begin_.end(), 0);
-        std::size_t kept = 0;
-        for (std::uint32_t k : keys)
-            if (k < nk) {
-                ++begin_[k + 1];
-                ++kept;
-            }
-        for (std::size_t i = 0; i < nk; ++i) begin_[i + 1] += begin_[i];
-        perm.resize(kept);
-        cursor_.assign(begin_.begin(), begin_.end() - 1);
-        for (std::size_t i = 0; i < keys.size(); ++i)
-            if (keys[i] < nk) perm[cursor_[keys[i]]++] = std::uint32_t(i);
-        return kept;
-    }
+    // with the old index of each new slot and returns the number of particles kept. The
+    // result is the unique stable order, whatever the number of threads.
+    std::size_t sort(const std::vector<std::uint32_t>& keys, std::vector<std::uint32_t>& perm);
+
     std::uint32_t group_begin(int group) const { return begin_[std::size_t(group) * ncells_]; }
     std::uint32_t group_end(int group) const { return begin_[std::size_t(group + 1) * ncells_]; }
 
-    // Calls fn(first, last) for every contiguous range of `group` particles in the 3^D
-    // cells around cell coordinates c (one range per row of cells along x).
-    template <class Fn>
-    void for_each_range(const int* c, int group, Fn&& fn) const {
-        const std::uint32_t* b = begin_.data() + std::size_t(group) * ncells_;
-        const int x0 = std::max(c[0] - 1, 0), x1 = std::min(c[0] + 1, n_[0] - 1);
-        if constexpr (D == 2) {
-            for (int z = std::max(c[1] - 1, 0); z <= std::min(c[1] + 1, n_[1] - 1); ++z) {
-                const std::uint32_t row = std::uint32_t(z) * std::uint32_t(n_[0]);
-                const std::uint32_t first = b[row + x0], last = b[row + x1 + 1];
-                if (first < last) fn(first, last);
-            }
-        } else {
-            for (int z = std::max(c[2] - 1, 0); z <= std::min(c[2] + 1, n_[2] - 1); ++z)
-                for (int y = std::max(c[1] - 1, 0); y <= std::min(c[1] + 1, n_[1] - 1); ++y) {
-                    const std::uint32_t row =
-                        (std::uint32_t(z) * std::uint32_t(n_[1]) + std::uint32_t(y)) *
-                        std::uint32_t(n_[0]);
-                    const std::uint32_t first = b[row + x0], last = b[row + x1 + 1];
-                    if (first < last) fn(first, last);
+    // The rows of cells that meet the ball of radius() around a point: per row (along x),
+    // its first and last cell. The same rows serve both groups.
+    struct Stencil {
+        static constexpr int kMax = 81;   // k <= 3 and drift <= support/4 need at most 9 x 9
+        int rows = 0;
+        std::uint32_t c0[kMax], c1[kMax];
+    };
+    void stencil_of(const double* p, Stencil& s) const {
+        const double r = radius(), r2 = r * r;
+        s.rows = 0;
+        auto add_row = [&](std::uint32_t row, double w2) {
+            if (w2 < 0) return;
+            if (s.rows == Stencil::kMax) throw_stencil_overflow();
+            const double w = std::sqrt(w2);
+            s.c0[s.rows] = row + std::uint32_t(coord(p[0] - w, 0));
+            s.c1[s.rows] = row + std::uint32_t(coord(p[0] + w, 0));
+            ++s.rows;
+        };
+        const int z0 = coord(p[D - 1] - r, D - 1), z1 = coord(p[D - 1] + r, D - 1);
+        for (int z = z0; z <= z1; ++z) {
+            const double gz = slab_gap(p[D - 1], z, D - 1);
+            if constexpr (D == 2) {
+                add_row(std::uint32_t(z) * std::uint32_t(n_[0]), r2 - gz * gz);
+            } else {
+                const int y0 = coord(p[1] - r, 1), y1 = coord(p[1] + r, 1);
+                for (int y = y0; y <= y1; ++y) {
+                    const double gy = slab_gap(p[1], y, 1);
+                    add_row((std::uint32_t(z) * std::uint32_t(n_[1]) + std::uint32_t(y)) *
+                                std::uint32_t(n_[0]),
+                            r2 - gz * gz - gy * gy);
                 }
+            }
         }
     }
-    std::size_t memory_bytes() const { return (begin_.capacity() + cursor_.capacity()) * 4; }
+    // Index of the first particle of each cell of `group` (ncells + 1 entries).
+    const std::uint32_t* cell_begin(int group) const {
+        return begin_.data() + std::size_t(group) * ncells_;
+    }
+    // Calls fn(first, last) for every non-empty contiguous range of `group` particles in
+    // the rows of the stencil.
+    template <class Fn>
+    void for_each_range(const Stencil& s, int group, Fn&& fn) const {
+        const std::uint32_t* b = cell_begin(group);
+        for (int i = 0; i < s.rows; ++i) {
+            const std::uint32_t first = b[s.c0[i]], last = b[s.c1[i] + 1];
+            if (first < last) fn(first, last);
+        }
+    }
+    template <class Fn>
+    void for_each_range(const double* p, int group, Fn&& fn) const {
+        Stencil s;
+        stencil_of(p, s);
+        for_each_range(s, group, fn);
+    }
+    template <class Fn>
+    void for_each_range(const VecN<D, double>& p, int group, Fn&& fn) const {
+        for_each_range(p.v, group, fn);
+    }
+    std::size_t memory_bytes() const {
+        return (begin_.capacity() + count_.capacity() + scratch_.capacity()) * 4;
+    }
 
 private:
+    [[noreturn]] static void throw_stencil_overflow() {
+        throw std::logic_error("neighbour grid: search radius too large for the cell size "
+                               "(drift above a quarter of the support)");
+    }
+    // Distance from x to the slab of cells c along axis k; the edge slabs are open.
+    double slab_gap(double x, int c, int k) const {
+        const double lo = origin_[k] + c * cell_, hi = lo + cell_;
+        if (x < lo && c > 0) return lo - x;
+        if (x > hi && c < n_[k] - 1) return x - hi;
+        return 0;
+    }
+
     VecN<D, double> origin_{};
-    double inv_cell_ = 1;
+    double support_ = 1, cell_ = 1, inv_cell_ = 1, drift_ = 0;
     int n_[D] = {};
     std::uint32_t ncells_ = 0;
-    std::vector<std::uint32_t> begin_;   // 2*ncells + 1 prefix sums
-    std::vector<std::uint32_t> cursor_;
+    std::vector<std::uint32_t> begin_;     // 2*ncells + 1 prefix sums
+    std::vector<std::uint32_t> count_;     // sort: per thread and block
+    std::vector<std::uint32_t> scratch_;   // sort: indices grouped by block
 };
+
+// Two-level counting sort: keys are cut into blocks of consecutive keys; each thread
+// counts its share of the input (contiguous index ranges, in order) per block, the
+// indices are scattered block by block (within a block in input order), then every block
+// is counting-sorted by key on its own. Stable at both levels, so the order is the unique
+// stable one; memory is the input plus threads x blocks counters.
+template <int D>
+std::size_t NeighbourGrid<D>::sort(const std::vector<std::uint32_t>& keys,
+                                   std::vector<std::uint32_t>& perm) {
+    const std::size_t n = keys.size();
+    const std::uint32_t nk = 2 * ncells_;
+    const std::uint32_t nblocks = std::min<std::uint32_t>(nk, 4096);
+    const std::uint32_t bsize = (nk + nblocks - 1) / nblocks;
+    const int nt = n > 16384 ? omp_get_max_threads() : 1;
+    const std::size_t stride = std::size_t(nblocks) + 1;   // last slot: dropped keys
+    count_.assign(std::size_t(nt) * stride, 0);
+    auto block_of = [&](std::uint32_t k) { return k < nk ? k / bsize : nblocks; };
+    auto chunk = [&](int t) { return std::size_t(double(n) * t / nt); };
+#pragma omp parallel num_threads(nt)
+    {
+        const int t = omp_get_thread_num();
+        std::uint32_t* cnt = count_.data() + std::size_t(t) * stride;
+        for (std::size_t i = chunk(t); i < chunk(t + 1); ++i) ++cnt[block_of(keys[i])];
+    }
+    // Offsets: block-major, thread-minor, so that each block's indices stay in input order.
+    std::vector<std::uint32_t> block_start(nblocks + 2, 0);
+    {
+        std::uint32_t off = 0;
+        for (std::uint32_t blk = 0; blk <= nblocks; ++blk) {
+            block_start[blk] = off;
+            for (int t = 0; t < nt; ++t) {
+                std::uint32_t& c = count_[std::size_t(t) * stride + blk];
+                const std::uint32_t cnum = c;
+                c = off;
+                off += cnum;
+            }
+        }
+        block_start[nblocks + 1] = off;
+    }
+    scratch_.resize(n);
+#pragma omp parallel num_threads(nt)
+    {
+        const int t = omp_get_thread_num();
+        std::uint32_t* cur = count_.data() + std::size_t(t) * stride;
+        for (std::size_t i = chunk(t); i < chunk(t + 1); ++i)
+            scratch_[cur[block_of(keys[i])]++] = std::uint32_t(i);
+    }
+    const std::size_t kept = block_start[nblocks];
+    perm.resize(kept);
+    begin_[nk] = std::uint32_t(kept);
+#pragma omp parallel num_threads(nt)
+    {
+        std::vector<std::uint32_t> local(bsize + 1);
+#pragma omp for schedule(dynamic, 16)
+        for (std::uint32_t blk = 0; blk < nblocks; ++blk) {
+            const std::uint32_t k0 = blk * bsize, k1 = std::min(nk, k0 + bsize);
+            const std::uint32_t s = block_start[blk], e = block_start[blk + 1];
+            std::fill(local.begin(), local.end(), 0);
+            for (std::uint32_t j = s; j < e; ++j) ++local[keys[scratch_[j]] - k0 + 1];
+            for (std::uint32_t k = k0; k < k1; ++k) {
+                local[k - k0 + 1] += local[k - k0];
+                begin_[k] = s + local[k - k0];
+            }
+            for (std::uint32_t j = s; j < e; ++j) {
+                const std::uint32_t i = scratch_[j];
+                perm[s + local[keys[i] - k0]++] = i;
+            }
+        }
+    }
+    return kept;
+}
 
 }  // namespace surge::solver

@@ -1,5 +1,6 @@
-// What the pair loops read of the particles: the solver's arrays (sorted by group and
-// cell) plus, for the vectorised loops, one padded array per component.
+// What the pair loops read of the particles: one padded array per component (positions,
+// velocities) and the densities and pressures, all padded (particles.hpp), sorted by
+// group and cell.
 #pragma once
 
 #include "surge/solver/sph/vec.hpp"
@@ -10,15 +11,15 @@ namespace surge::solver {
 
 template <int D>
 struct ParticleView {
-    const VecN<D, double>* pos;
-    const VecN<D, float>* vel;
-    const float* rho;
-    const float* press;
-    const std::uint32_t* cell;
-    // The same, one array per component, padded by kLanes entries (terms/pair.hpp) that
-    // lie far away, so a block of lanes may run past the last particle.
     const double* x[D];
     const float* v[D];
+    const float* rho;
+    const float* press;
+    VecN<D, double> pos(std::uint32_t i) const {
+        VecN<D, double> r;
+        for (int k = 0; k < D; ++k) r[k] = x[k][i];
+        return r;
+    }
 };
 
 struct PairStats {

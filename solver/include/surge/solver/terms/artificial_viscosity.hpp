@@ -10,6 +10,7 @@
 namespace surge::solver {
 
 struct ArtificialViscosity : Term {
+    static constexpr bool adds_grad = true;
     static constexpr int treatment = 1;   // ViscoTreatment
     struct Params {
         // Π_ab = coef μ'_ab/(ρ_a + ρ_b) with μ' = μ/h, coef = −2 α c0 h, per group of b.
@@ -27,7 +28,7 @@ struct ArtificialViscosity : Term {
     template <class Nb, int D, class S>
     static void pair(const Params& p, const Pair<D>& q, PairRates<D>& r, S&, int) {
         const float coef = Nb::fluid ? p.coef_fluid : p.coef_bound;
-        const float pi = coef * q.vr_r2 / (q.rhoa + q.rhob);
+        const float pi = coef * q.vr_r2 * q.inv_rho_sum;
         r.grad += q.vr < 0 ? pi : 0.f;
     }
 };

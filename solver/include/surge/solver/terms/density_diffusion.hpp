@@ -37,7 +37,7 @@ struct DensityDiffusion : Term {
         if constexpr (Nb::fluid) {
             float psi = q.rhoa - q.rhob;
             Psi::add_hydrostatic(p.psi, q, psi);
-            const float dd = psi * q.fac * q.r2 / (q.r2 + q.eta2) * (q.mb * q.inv_rhob);
+            const float dd = psi * q.fac * q.r2 * q.inv_r2eta * (q.mb * q.inv_rhob);
             s.sum[j] += q.in ? dd : 0.f;
         } else {
             s.bound_pairs[j] += q.in ? 1 : 0;
@@ -45,13 +45,7 @@ struct DensityDiffusion : Term {
     }
     template <int D>
     static void finish(const Params& p, const Sums<D>& s, FluidRates<D>& r) {
-        float sum = 0;
-        int bound_pairs = 0;
-        for (int j = 0; j < kLanes; ++j) {
-            sum += s.sum[j];
-            bound_pairs += s.bound_pairs[j];
-        }
-        if (p.everywhere || bound_pairs == 0) r.drho += p.coef * sum;
+        if (p.everywhere || lane_sum(s.bound_pairs) == 0) r.drho += p.coef * lane_sum(s.sum);
     }
 };
 

@@ -23,7 +23,7 @@ struct LaminarViscosity : Term {
     template <class Nb, int D, class S>
     static void pair(const Params& p, const Pair<D>& q, PairRates<D>& r, S&, int) {
         const float lam_coef = q.mb * 4.f * (Nb::fluid ? p.nu_fluid : p.nu_bound);
-        const float lam = lam_coef * q.fac * q.r2 / ((q.rhoa + q.rhob) * (q.r2 + q.eta2));
+        const float lam = lam_coef * q.fac * q.r2 * q.inv_rho_sum * q.inv_r2eta;
         for (int k = 0; k < D; ++k) r.acc[k] += lam * q.dv[k];
     }
 };

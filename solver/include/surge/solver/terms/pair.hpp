@@ -1,6 +1,10 @@
 // What the fused pair loop (schemes/pair_loop.hpp) computes once for a pair (a, b) and
 // hands to every term, and what the terms hand back (docs/design.md §3, notation).
 //
+// The loop forms the quotients the terms share once per pair, with two divisions
+// (divisions and the square root bound the loop's speed): 1/(|r_ab|² + η²), and
+// t = 1/(ρ_b (ρ_a + ρ_b)) giving 1/ρ_b = t (ρ_a + ρ_b) and 1/(ρ_a + ρ_b) = t ρ_b.
+//
 // A term is a small struct with static, inline hooks (see terms/term.hpp): it reads the
 // Pair, adds its contribution to PairRates (the loop applies those to particle a) or to
 // lane sums of its own, and finishes them into the particle's FluidRates. A term does not
@@ -17,7 +21,27 @@ namespace surge::solver {
 // and the ones outside the support are masked, so the compiler vectorises the block.
 // Each lane keeps its own partial sums, added in a fixed order at the end: the order of
 // the sums depends only on the particle order, never on the threads.
-constexpr int kLanes = 16;
+constexpr int kLanes = 8;
+
+// Sum of the lanes in a fixed pairwise order (the same for every particle and thread),
+// which the compiler can vectorise.
+inline float lane_sum(const float (&v)[kLanes]) {
+    float t[kLanes];
+    for (int j = 0; j < kLanes; ++j) t[j] = v[j];
+    for (int w = kLanes / 2; w > 0; w /= 2)
+        for (int j = 0; j < w; ++j) t[j] += t[j + w];
+    return t[0];
+}
+inline int lane_sum(const int (&v)[kLanes]) {
+    int s = 0;
+    for (int j = 0; j < kLanes; ++j) s += v[j];
+    return s;
+}
+inline float lane_max(const float (&v)[kLanes]) {
+    float m = v[0];
+    for (int j = 1; j < kLanes; ++j) m = v[j] > m ? v[j] : m;
+    return m;
+}
 
 // Which group the neighbours b of a loop belong to (particles are sorted with the
 // boundary first, so the two groups are separate index ranges).
@@ -37,11 +61,13 @@ struct Pair {
     float r2;          // |r_ab|²
     float fac;         // F = (dW/dr)/r, so ∇_a W_ab = F r_ab
     float vr;          // v_ab·r_ab
+    float inv_r2eta;   // 1/(|r_ab|² + η²), η² = 0.01 h²
     float vr_r2;       // v_ab·r_ab/(|r_ab|² + η²)
-    float eta2;        // η² = 0.01 h²
     float rhoa, pra;   // particle a: density, pressure
+    float inv_rhoa;    // 1/ρ_a
     float rhob, prb;   // particle b
     float inv_rhob;    // 1/ρ_b
+    float inv_rho_sum; // 1/(ρ_a + ρ_b)
     float mb;          // mass of b
     bool in;           // b lies in the support of a (the lane counts)
 };

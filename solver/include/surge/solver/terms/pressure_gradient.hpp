@@ -8,9 +8,10 @@
 namespace surge::solver {
 
 struct PressureGradient : Term {
+    static constexpr bool adds_grad = true;
     template <class Nb, int D, class P, class S>
     static void pair(const P&, const Pair<D>& q, PairRates<D>& r, S&, int) {
-        r.grad += (q.pra + q.prb) * q.inv_rhob / q.rhoa;
+        r.grad += (q.pra + q.prb) * q.inv_rhob * q.inv_rhoa;
     }
 };
 

@@ -1,7 +1,7 @@
 // The hooks a term of the pair loop may define (docs/design.md §4). A term derives from
 // Term and hides the hooks it needs; the others stay empty and vanish when inlined.
 //
-//   adds_acc, adds_drho               whether pair() writes PairRates::acc / ::drho
+//   adds_grad, adds_acc, adds_drho    whether pair() writes PairRates::grad / acc / drho
 //   struct Params;                    constants of the term, made once from Physics
 //   template <int D> struct Sums;     lane sums of its own (e.g. a diffusion sum)
 //   pair<Nb>(params, pair, rates, sums, lane)
@@ -18,6 +18,7 @@
 namespace surge::solver {
 
 struct Term {
+    static constexpr bool adds_grad = false;   // pair() adds to PairRates::grad
     static constexpr bool adds_acc = false;    // pair() adds to PairRates::acc
     static constexpr bool adds_drho = false;   // pair() adds to PairRates::drho
     struct Params {

@@ -10,6 +10,7 @@
 #include "surge/solver/sph/kernels.hpp"
 #include "surge/solver/waves/motion.hpp"
 #include "surge/solver/sph/neighbour_grid.hpp"
+#include "surge/solver/sph/particle_view.hpp"
 #include "surge/solver/sph/particles.hpp"
 #include "surge/solver/sph/physics.hpp"
 #include "surge/solver/simulation.hpp"
@@ -47,6 +48,8 @@ private:
         float visc_dt = 0;
     };
     void sort_and_compact();
+    void save_step_start();          // pos0_, vel0_, rho0_
+    double drift_since_sort() const; // max |r - r at the sort| (neighbour_grid.hpp)
     void compute_pressure();
     void apply_mdbc();
     StepReduce interact();   // fills ace_, ar_
@@ -58,6 +61,7 @@ private:
     void step_symplectic(double dt);
     void step_verlet();
     void exclude_and_check();
+    ExclusionReason exclusion_reason(std::size_t i) const;
     void setup_floatings(const CaseModel& model);    // wcsph_floating.cpp
     void floating_step(double h, bool predictor);
     Vec3 to3(const VecN<D, double>& p) const;
@@ -94,13 +98,13 @@ private:
 
     // Work arrays (kept to avoid allocation in the step).
     NeighbourGrid<D> grid_;
-    std::vector<std::uint32_t> cell_, keys_, perm_;
+    std::vector<std::uint32_t> keys_, perm_;
     std::vector<unsigned char> tmp_;
-    std::vector<float> press_, ar_, rho0_;
-    std::vector<double> hx_[D];      // pair-loop copies, one array per component, padded
-    std::vector<float> hv_[D], hrho_;
+    std::vector<float> press_;       // padded like p_.rho
+    std::vector<float> ar_, rho0_;
     std::vector<VecN<D, float>> ace_, vel0_;
     std::vector<VecN<D, double>> pos0_;
+    ParticleView<D> view() const;    // what the pair loops read
 };
 
 }  // namespace surge::solver

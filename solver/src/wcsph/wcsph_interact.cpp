@@ -1,0 +1,89 @@
+// Wcsph: the rates of every particle (mDBC densities, then the pair loops of the case's
+// scheme). This translation unit alone is compiled with fused multiply-add contraction
+// (solver/CMakeLists.txt): every particle's rates are computed by the same code, one
+// particle at a time, so the contraction is the same whatever the thread count and the
+// results stay bit-identical across threads and restarts for a given binary; the
+// integrators, vectorised across particles, stay without it.
+#include "surge/solver/boundaries/dbc.hpp"
+#include "surge/solver/boundaries/mdbc.hpp"
+#include "surge/solver/schemes/fluid_rates.hpp"
+#include "surge/solver/schemes/registry.hpp"
+#include "surge/solver/sph/phase_timer.hpp"
+#include "surge/solver/wcsph/wcsph.hpp"
+
+#include <algorithm>
+
+namespace surge::solver {
+
+// Below this many particles a step is a few hundred microseconds and OpenMP barriers
+// (painful on a busy machine) cost more than they save; results are the same either way.
+constexpr std::size_t kParallelMin = 2048;
+
+template <int D>
+void Wcsph<D>::apply_mdbc() {
+    PhaseTimer timer(counters_.phases, Phase::Boundary);
+    const ParticleView<D> pv = view();
+    with_kernel<D>(kernel_, ph_.h, [&](auto k) {
+        const std::size_t nb = nbound_;
+#pragma omp parallel for schedule(dynamic, 256) if (p_.size() > kParallelMin)
+        for (std::size_t i = 0; i < nb; ++i)
+            p_.rho[i] = mdbc_density<D>(k, ph_, grid_, pv, p_.pos(i), p_.normal[i]).rho;
+    });
+}
+
+// Rates of every particle at the current state: boundary density under DBC, fluid
+// acceleration and density from the case's scheme (schemes/registry.hpp).
+template <int D>
+template <class Kernel, class Scheme>
+typename Wcsph<D>::StepReduce Wcsph<D>::interact_with(const Kernel& k, Scheme) {
+    using Terms = typename Scheme::FluidTerms;
+    const typename Terms::Params params = Scheme::fluid_params(ph_);
+    const std::size_t n = p_.size(), nb = nbound_;
+    ace_.resize(n);
+    ar_.resize(n);
+    const ParticleView<D> pv = view();
+    double ace_max2 = 0;
+    float visc_dt = 0;
+    std::uint64_t pairs = 0;
+    const bool dbc = !mdbc_;
+#pragma omp parallel reduction(max : ace_max2, visc_dt) reduction(+ : pairs) if (n > kParallelMin)
+    {
+        PairStats st;
+        if (dbc) {
+#pragma omp for schedule(dynamic, 512) nowait
+            for (std::size_t i = 0; i < nb; ++i) {
+                ar_[i] = boundary_continuity<D>(k, ph_, grid_, pv, std::uint32_t(i), st);
+                ace_[i] = VecN<D, float>::zero();
+            }
+        }
+#pragma omp for schedule(dynamic, 256)
+        for (std::size_t i = nb; i < n; ++i) {
+            FluidRates<D> r;
+            fluid_rates<D, Kernel, Terms>(k, ph_, params, grid_, pv, std::uint32_t(i), r, st);
+            ace_[i] = r.acc;
+            ar_[i] = r.drho;
+            ace_max2 = std::max(ace_max2, double(norm2(ace_[i])));
+        }
+        visc_dt = std::max(visc_dt, st.visc_dt);
+        pairs += st.pairs;
+    }
+    counters_.pair_interactions += pairs;
+    return {ace_max2, visc_dt};
+}
+
+template <int D>
+typename Wcsph<D>::StepReduce Wcsph<D>::interact() {
+    if (mdbc_) apply_mdbc();
+    PhaseTimer timer(counters_.phases, Phase::Interaction);
+    compute_pressure();
+    StepReduce red;
+    with_kernel<D>(kernel_, ph_.h, [&](auto k) {
+        with_scheme(ph_, [&](auto scheme) { red = interact_with(k, scheme); });
+    });
+    return red;
+}
+
+template Wcsph<2>::StepReduce Wcsph<2>::interact();
+template Wcsph<3>::StepReduce Wcsph<3>::interact();
+
+}  // namespace surge::solver
