@@ -28,6 +28,7 @@ find_package(tinyxml2 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CGAL REQUIRED)
+find_package(ZLIB REQUIRED)   # CRC-32 of the HDF5 files (core/h5.hpp)
 find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)
 
 add_subdirectory(core)

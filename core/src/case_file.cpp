@@ -60,6 +60,7 @@ void write_case_file(const std::string& path, const CaseModel& model) {
     f.set_attr("/config", "json", cfg.dump());
     write_scalar_attrs(f, "/constants", cfg["constants"]);
     write_scalar_attrs(f, "/parameters", cfg["parameters"]);
+    f.save();
 }
 
 namespace {

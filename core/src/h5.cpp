@@ -2,7 +2,15 @@
 
 #include "surge/core/case_model.hpp"
 #include "surge/core/errors.hpp"
+#include "surge/core/staging.hpp"
 
+#include <zlib.h>
+
+#include <atomic>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
 #include <mutex>
 
 namespace surge::h5 {
@@ -46,20 +54,129 @@ Handle::~Handle() {
     if (id_ >= 0 && closer_) closer_(id_);
 }
 
+namespace {
+constexpr char kMagic[] = "SURGE-H5 1\n";
+constexpr char kHdf5Signature[] = "\x89HDF\r\n\x1a\n";
+
+// In-memory files are told apart by name: HDF5 treats two open files of one name as one.
+std::string memory_name(const std::string& path) {
+    static std::atomic<unsigned long> counter{0};
+    return "surge-memory-" + std::to_string(counter++) + ":" + path;
+}
+
+Handle core_fapl() {
+    Handle fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
+    // Grown 1 MiB at a time; never written by HDF5 itself (no backing store).
+    H5Pset_fapl_core(fapl.id(), 1 << 20, false);
+    return fapl;
+}
+
+std::string header_text(std::uint32_t crc, unsigned long long size) {
+    char buf[kHeaderBytes];
+    std::snprintf(buf, sizeof buf,
+                  "%scrc32 %08x\nsize %020llu\n"
+                  "The HDF5 file starts at byte 512 (user block). Surge checks the CRC-32 of the "
+                  "bytes after this block before reading it (docs/file_formats.md).\n",
+                  kMagic, static_cast<unsigned>(crc), size);
+    return buf;
+}
+
+std::uint32_t crc_of(const unsigned char* p, std::size_t n, std::uint32_t crc = 0) {
+    if (crc == 0) crc = static_cast<std::uint32_t>(crc32_z(0L, Z_NULL, 0));
+    return static_cast<std::uint32_t>(crc32_z(crc, p, n));
+}
+
+// Reads the whole file when `image` is given, else streams it through the CRC.
+void check_file(const std::string& path, std::vector<unsigned char>* image) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) fail(path, "cannot open (missing or unreadable)");
+    std::vector<unsigned char> head(kHeaderBytes, 0);
+    in.read(reinterpret_cast<char*>(head.data()), static_cast<std::streamsize>(head.size()));
+    const std::size_t got = static_cast<std::size_t>(in.gcount());
+    const bool ours = got >= sizeof kMagic - 1 && std::memcmp(head.data(), kMagic, sizeof kMagic - 1) == 0;
+    if (!ours) {
+        if (got >= 8 && std::memcmp(head.data(), kHdf5Signature, 8) == 0)
+            fail(path, "an HDF5 file without Surge's checksum header (written by another program "
+                       "or by a Surge before 0.2); regenerate it with this surge");
+        fail(path, "not an HDF5 file written by Surge");
+    }
+    if (got < kHeaderBytes) fail(path, "truncated (shorter than its 512-byte header): the file is corrupt");
+    unsigned crc_expected = 0;
+    unsigned long long size_expected = 0;
+    head.back() = 0;
+    if (std::sscanf(reinterpret_cast<const char*>(head.data()) + sizeof kMagic - 1,
+                    "crc32 %8x\nsize %20llu\n", &crc_expected, &size_expected) != 2 ||
+        header_text(crc_expected, size_expected).compare(
+            0, std::string::npos, reinterpret_cast<const char*>(head.data()),
+            header_text(crc_expected, size_expected).size()) != 0)
+        fail(path, "damaged checksum header: the file is corrupt");
+    if (image) image->assign(head.begin(), head.end());
+    std::uint32_t crc = 0;
+    unsigned long long size = 0;
+    std::vector<unsigned char> buf(1 << 20);
+    while (in) {
+        in.read(reinterpret_cast<char*>(buf.data()), static_cast<std::streamsize>(buf.size()));
+        const std::size_t n = static_cast<std::size_t>(in.gcount());
+        if (n == 0) break;
+        crc = crc_of(buf.data(), n, crc);
+        size += n;
+        if (image) image->insert(image->end(), buf.begin(), buf.begin() + static_cast<long>(n));
+        if (size > size_expected) break;
+    }
+    if (size != size_expected)
+        fail(path, "truncated or extended (" + std::to_string(size + kHeaderBytes) +
+                       " bytes, its header says " + std::to_string(size_expected + kHeaderBytes) +
+                       "): the file is corrupt");
+    if (crc != crc_expected)
+        fail(path, "checksum mismatch: the file is corrupt (damaged, or changed after Surge wrote it)");
+}
+}  // namespace
+
+void verify_checksum(const std::string& path) { check_file(path, nullptr); }
+
 File File::create(const std::string& path) {
     silence_hdf5();
-    hid_t id = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-    if (id < 0) fail(path, "cannot create HDF5 file");
+    Handle fcpl(H5Pcreate(H5P_FILE_CREATE), H5Pclose);
+    H5Pset_userblock(fcpl.id(), kHeaderBytes);
+    Handle fapl = core_fapl();
+    hid_t id = H5Fcreate(memory_name(path).c_str(), H5F_ACC_TRUNC, fcpl.id(), fapl.id());
+    if (id < 0) fail(path, "cannot create HDF5 file (in memory)");
     return File(Handle(id, H5Fclose), path);
 }
 
 File File::open_read(const std::string& path) {
     silence_hdf5();
-    htri_t is = H5Fis_hdf5(path.c_str());
-    if (is <= 0) fail(path, is == 0 ? "not an HDF5 file" : "cannot open (missing or unreadable)");
+    check_file(path, nullptr);
     hid_t id = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
     if (id < 0) fail(path, "cannot open HDF5 file (corrupt?)");
     return File(Handle(id, H5Fclose), path);
+}
+
+File File::open_update(const std::string& path) {
+    silence_hdf5();
+    std::vector<unsigned char> image;
+    check_file(path, &image);
+    Handle fapl = core_fapl();
+    // HDF5 takes the image without the user block (as H5Fget_file_image gives it).
+    if (H5Pset_file_image(fapl.id(), image.data() + kHeaderBytes, image.size() - kHeaderBytes) < 0)
+        fail(path, "cannot load into memory");
+    hid_t id = H5Fopen(memory_name(path).c_str(), H5F_ACC_RDWR, fapl.id());
+    if (id < 0) fail(path, "cannot open HDF5 file (corrupt?)");
+    return File(Handle(id, H5Fclose), path);
+}
+
+void File::save() {
+    // The image HDF5 gives is the file after its user block: the header goes in front.
+    if (H5Fflush(id(), H5F_SCOPE_LOCAL) < 0) fail(path_, "cannot finish the file (in memory)");
+    const ssize_t n = H5Fget_file_image(id(), nullptr, 0);
+    if (n <= 0) fail(path_, "cannot finish the file (in memory)");
+    std::vector<unsigned char> file(kHeaderBytes + static_cast<std::size_t>(n), 0);
+    unsigned char* image = file.data() + kHeaderBytes;
+    if (H5Fget_file_image(id(), image, static_cast<std::size_t>(n)) != n)
+        fail(path_, "cannot finish the file (in memory)");
+    const std::string head = header_text(crc_of(image, static_cast<std::size_t>(n)), static_cast<unsigned long long>(n));
+    std::memcpy(file.data(), head.data(), head.size());
+    write_file_atomic(path_, file.data(), file.size());
 }
 
 bool File::has(const std::string& object) const {
@@ -89,6 +206,19 @@ template <class T>
 void File::write(const std::string& name, const std::vector<T>& data, std::size_t cols) {
     hsize_t dims[2] = {cols ? data.size() / cols : 0, cols};
     int rank = cols == 1 ? 1 : 2;
+    if (H5Lexists(id(), name.c_str(), H5P_DEFAULT) > 0) {
+        Handle set(H5Dopen2(id(), name.c_str(), H5P_DEFAULT), H5Dclose);
+        Handle space(H5Dget_space(set.id()), H5Sclose);
+        hsize_t have[2] = {0, 1};
+        if (H5Sget_simple_extent_ndims(space.id()) != rank ||
+            H5Sget_simple_extent_dims(space.id(), have, nullptr) < 0 || have[0] != dims[0] ||
+            (rank == 2 && have[1] != dims[1]))
+            fail(path_, "cannot overwrite dataset " + name + " with data of another shape");
+        if (!data.empty() &&
+            H5Dwrite(set.id(), native_type<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()) < 0)
+            fail(path_, "cannot write dataset " + name);
+        return;
+    }
     Handle space(H5Screate_simple(rank, dims, nullptr), H5Sclose);
     Handle dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
     // No creation timestamps: the same data must give the same bytes (restart identity).
@@ -225,6 +355,48 @@ std::string File::attr_string(const std::string& object, const std::string& key)
     Handle space(H5Aget_space(a.id()), H5Sclose);
     H5Dvlen_reclaim(type.id(), space.id(), H5P_DEFAULT, &p);
     return s;
+}
+
+namespace {
+struct NonFiniteSearch {
+    std::string found;
+};
+
+herr_t visit_dataset(hid_t root, const char* name, const H5L_info_t*, void* op) {
+    auto* search = static_cast<NonFiniteSearch*>(op);
+    Handle obj(H5Oopen(root, name, H5P_DEFAULT), H5Oclose);
+    if (!obj.valid() || H5Iget_type(obj.id()) != H5I_DATASET) return 0;
+    Handle set(H5Dopen2(root, name, H5P_DEFAULT), H5Dclose);
+    Handle type(H5Dget_type(set.id()), H5Tclose);
+    if (!set.valid() || H5Tget_class(type.id()) != H5T_FLOAT) return 0;
+    Handle space(H5Dget_space(set.id()), H5Sclose);
+    const hssize_t n = H5Sget_simple_extent_npoints(space.id());
+    hsize_t dims[2] = {0, 1};
+    const int rank = H5Sget_simple_extent_dims(space.id(), dims, nullptr);
+    const std::size_t cols = rank == 2 ? static_cast<std::size_t>(dims[1]) : 1;
+    std::vector<double> v(static_cast<std::size_t>(n > 0 ? n : 0));
+    if (v.empty()) return 0;
+    if (H5Dread(set.id(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) < 0) {
+        search->found = std::string(name) + " (unreadable)";
+        return 1;
+    }
+    for (std::size_t k = 0; k < v.size(); ++k)
+        if (!std::isfinite(v[k])) {
+            search->found = std::string(name) + " row " + std::to_string(k / cols);
+            return 1;
+        }
+    return 0;
+}
+}  // namespace
+
+std::string File::first_non_finite(const std::string& group) const {
+    if (!has(group)) return {};
+    Handle g(H5Gopen2(id(), group.c_str(), H5P_DEFAULT), H5Gclose);
+    if (!g.valid()) return {};
+    NonFiniteSearch search;
+    H5Lvisit(g.id(), H5_INDEX_NAME, H5_ITER_INC, visit_dataset, &search);
+    if (search.found.empty()) return {};
+    return (group == "/" ? "/" : group + "/") + search.found;
 }
 
 }  // namespace surge::h5

@@ -1,6 +1,7 @@
 #include "surge/core/vtk_io.hpp"
 
 #include "surge/core/errors.hpp"
+#include "surge/core/staging.hpp"
 
 #include <tinyxml2.h>
 #include <vtkCellArray.h>
@@ -18,6 +19,18 @@
 
 #include <cstdio>
 #include <filesystem>
+
+namespace {
+// VTK writes into memory; the file is written whole or not at all (core/staging.hpp), so
+// a full disk never leaves a truncated .vtu under its final name.
+template <class Writer>
+void write_atomically(Writer& w, const std::string& path) {
+    w->SetWriteToOutputString(true);
+    if (w->Write() != 1) throw surge::RunError(path + ": cannot write VTK file (in memory)");
+    const std::string bytes = w->GetOutputString();
+    surge::write_text_atomic(path, bytes);
+}
+}  // namespace
 
 namespace surge {
 
@@ -64,11 +77,10 @@ void write_vtu(const std::string& path, const std::vector<double>& points,
         }
     }
     vtkNew<vtkXMLUnstructuredGridWriter> w;
-    w->SetFileName(path.c_str());
     w->SetInputData(grid);
     w->SetDataModeToAppended();
     w->SetCompressorTypeToLZ4();  // fast; ParaView reads it
-    if (w->Write() != 1) throw RunError(path + ": cannot write VTK file");
+    write_atomically(w, path);
 }
 
 void write_vtp(const std::string& path, const VtkPolygons& surface) {
@@ -96,11 +108,10 @@ void write_vtp(const std::string& path, const VtkPolygons& surface) {
         pd->GetCellData()->AddArray(a);
     }
     vtkNew<vtkXMLPolyDataWriter> w;
-    w->SetFileName(path.c_str());
     w->SetInputData(pd);
     w->SetDataModeToAppended();
     w->SetCompressorTypeToLZ4();
-    if (w->Write() != 1) throw RunError(path + ": cannot write VTK file");
+    write_atomically(w, path);
 }
 
 void write_pvd(const std::string& path, const std::vector<std::pair<double, std::string>>& steps) {
@@ -123,11 +134,10 @@ void write_pvd(const std::string& path, const std::vector<std::pair<double, std:
         ds->SetAttribute("file", file.c_str());
         coll->InsertEndChild(ds);
     }
-    // Write next to the target and rename, so a reader never sees half a file.
-    const std::string tmp = path + ".tmp";
-    if (doc.SaveFile(tmp.c_str()) != tinyxml2::XML_SUCCESS)
-        throw RunError(path + ": cannot write .pvd file");
-    std::filesystem::rename(tmp, path);
+    // Written whole or not at all, so a reader never sees half a file.
+    tinyxml2::XMLPrinter printer;
+    doc.Print(&printer);
+    write_text_atomic(path, std::string(printer.CStr(), static_cast<std::size_t>(printer.CStrSize() - 1)));
 }
 
 }  // namespace surge

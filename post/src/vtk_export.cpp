@@ -129,14 +129,12 @@ VtkExportResult export_vtk(const RunFolder& run, const VtkExportOptions& o) {
         }
         const std::string stem = solver::part_stem(p.index);
         const fs::path vtu = res.outdir / (stem + ".vtu");
-        write_vtu((vtu.string() + ".tmp"), pts, fields);
-        fs::rename(vtu.string() + ".tmp", vtu);
+        write_vtu(vtu.string(), pts, fields);   // atomic (core/vtk_io.hpp)
         parts.add(p.time, vtu.filename().string());
         res.counts.push_back(sel.size());
         if (!bodies.empty()) {
             const fs::path vtp = res.outdir / ("bodies_" + stem.substr(5) + ".vtp");
-            write_vtp(vtp.string() + ".tmp", bodies_at(bodies, p));
-            fs::rename(vtp.string() + ".tmp", vtp);
+            write_vtp(vtp.string(), bodies_at(bodies, p));
             body_series.add(p.time, vtp.filename().string());
         }
     }

@@ -3,14 +3,14 @@
 #include "surge/core/errors.hpp"
 #include "surge/core/h5.hpp"
 
+#include <nlohmann/json.hpp>
+
 namespace surge::solver {
 namespace fs = std::filesystem;
 
 void write_checkpoint(const fs::path& path, const Simulation& sim, const LoopState& loop) {
-    fs::path tmp = path;
-    tmp += ".tmp";
     {
-        h5::File f = h5::File::create(tmp.string());
+        h5::File f = h5::File::create(path.string());
         f.set_attr("/", "format", std::string(kCheckpointFormat));
         f.set_attr("/", "version", static_cast<long long>(kCheckpointFormatVersion));
         f.set_attr("/", "time", sim.time());
@@ -34,10 +34,8 @@ void write_checkpoint(const fs::path& path, const Simulation& sim, const LoopSta
         }
         f.write("/runloop/pvd_time", times);
         f.write("/runloop/pvd_index", index);
+        f.save();   // atomic: a failed write keeps the previous checkpoint
     }
-    std::error_code ec;
-    fs::rename(tmp, path, ec);
-    if (ec) throw RunError(path.string() + ": cannot move checkpoint into place: " + ec.message());
 }
 
 LoopState read_checkpoint(const fs::path& path, Simulation& sim) {

@@ -15,30 +15,13 @@ std::string part_stem(int index) {
     return buf;
 }
 
-namespace {
-
-fs::path temp_name(const fs::path& p) {
-    fs::path t = p;
-    t += ".tmp";
-    return t;
-}
-
-void rename_into_place(const fs::path& tmp, const fs::path& path) {
-    std::error_code ec;
-    fs::rename(tmp, path, ec);
-    if (ec) throw RunError(path.string() + ": cannot move into place: " + ec.message());
-}
-
-}  // namespace
-
 void write_part_h5(const fs::path& path, const Snapshot& s, const PartInfo& info) {
     const std::size_t n = s.size();
     if (s.pos.size() != 3 * n || s.vel.size() != 3 * n || s.rho.size() != n ||
         s.press.size() != n || s.type.size() != n || s.mk.size() != n)
         throw RunError(path.string() + ": snapshot arrays have different lengths (solver bug)");
-    const fs::path tmp = temp_name(path);
     {
-        h5::File f = h5::File::create(tmp.string());
+        h5::File f = h5::File::create(path.string());
         f.set_attr("/", "format", std::string(kPartFormat));
         f.set_attr("/", "version", static_cast<long long>(kPartFormatVersion));
         f.set_attr("/", "time", s.time);
@@ -58,8 +41,8 @@ void write_part_h5(const fs::path& path, const Snapshot& s, const PartInfo& info
         for (std::size_t i = 0; i < n; ++i) type[i] = static_cast<std::uint8_t>(s.type[i]);
         f.write("/particles/type", type);
         f.write("/particles/mk", s.mk);
-    }  // closed (flushed) before the rename
-    rename_into_place(tmp, path);
+        f.save();   // atomic, with its checksum (core/h5.hpp)
+    }
 }
 
 void write_part_vtu(const fs::path& path, const Snapshot& s) {
@@ -79,9 +62,7 @@ void write_part_vtu(const fs::path& path, const Snapshot& s) {
     fields.push_back(std::move(idf));
     fields.push_back(std::move(typef));
     fields.push_back(std::move(mkf));
-    const fs::path tmp = temp_name(path);
-    write_vtu(tmp.string(), s.pos, fields);
-    rename_into_place(tmp, path);
+    write_vtu(path.string(), s.pos, fields);   // atomic (core/vtk_io.hpp)
 }
 
 void PvdSeries::add(double time, const std::string& file) {

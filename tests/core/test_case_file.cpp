@@ -5,6 +5,10 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
 using namespace surge;
 
 TEST(CaseFile, RoundTripKeepsParticlesAndConfig) {
@@ -56,6 +60,7 @@ TEST(CaseFile, ForeignAndMissingFilesGiveOneLineErrors) {
     {
         h5::File f = h5::File::create((dir / "foreign.h5").string());
         f.set_attr("/", "format", std::string("something-else"));
+        f.save();
     }
     try {
         read_case_file((dir / "foreign.h5").string());
@@ -63,4 +68,58 @@ TEST(CaseFile, ForeignAndMissingFilesGiveOneLineErrors) {
     } catch (const RunError& e) {
         EXPECT_NE(std::string(e.what()).find("not a Surge case"), std::string::npos);
     }
+}
+
+namespace {
+CaseModel small_case() {
+    CaseModel m;
+    m.name = "flips";
+    m.dim = 2;
+    m.dp = 0.01;
+    m.constants.h = 0.0169;
+    m.parameters.time_max = 1.5;
+    for (std::uint32_t i = 0; i < 40; ++i)
+        m.particles.push_back(i, Vec3(0.01 * i, 0, 0.02 * (i % 5)), Vec3(0.1 * i, 0, 0), 1000.f + i,
+                              0.1f, i < 10 ? ParticleType::Fixed : ParticleType::Fluid, i < 10 ? 11 : 1,
+                              Vec3(0, 0, i < 10 ? 1 : 0));
+    return m;
+}
+
+bool same_case(const CaseModel& a, const CaseModel& b) {
+    const ParticleArrays &p = a.particles, &q = b.particles;
+    return config_to_json(a) == config_to_json(b) && p.id == q.id && p.pos == q.pos && p.vel == q.vel &&
+           p.rho == q.rho && p.mass == q.mass && p.type == q.type && p.mk == q.mk && p.normal == q.normal;
+}
+}  // namespace
+
+// Issue 17, item 13: before the checksum, 9 of 24 case.h5 files with a flipped byte ran as
+// if nothing had happened. Now every flipped byte either gives one error naming the file
+// or changes nothing that is read (the padding of the checksum header).
+TEST(CaseFile, EveryFlippedByteIsDetectedOrChangesNothing) {
+    test::TempDir dir;
+    const CaseModel m = small_case();
+    const auto path = dir / "case.h5", bad = dir / "flipped.h5";
+    write_case_file(path.string(), m);
+    const std::string bytes = test::read_file(path);
+    int detected = 0, unchanged = 0;
+    for (std::size_t k = 0; k < bytes.size(); k += 7) {
+        std::string b = bytes;
+        b[k] = static_cast<char>(~b[k]);
+        test::write_file(bad, b);
+        try {
+            const CaseModel r = read_case_file(bad.string());
+            if (same_case(m, r)) ++unchanged;
+            else ADD_FAILURE() << "byte " << k << " of " << bytes.size() << " changed the case silently";
+        } catch (const RunError& e) {
+            ++detected;
+            const std::string w = e.what();
+            EXPECT_EQ(w.rfind(bad.string(), 0), 0u) << "byte " << k << ": " << w;
+            EXPECT_EQ(w.find('\n'), std::string::npos) << w;
+        } catch (const std::exception& e) {
+            ADD_FAILURE() << "byte " << k << ": not a RunError: " << e.what();
+        }
+    }
+    // Only the header's padding (bytes < 512) may be flipped without effect.
+    EXPECT_LT(unchanged, 512 / 7 + 1);
+    EXPECT_GT(detected, static_cast<int>(bytes.size() / 7) - 512 / 7 - 1);
 }

@@ -305,7 +305,11 @@ TEST(RunLoop, MissingForeignOrCorruptCaseFolderIsOneLineError) {
     EXPECT_NE(m.find("not a case folder (no case.h5"), std::string::npos) << m;
     // Foreign: a valid HDF5 file that is not a Surge case.
     fs::create_directories(d / "foreign");
-    { h5::File::create((d / "foreign" / "case.h5").string()).create_group("/x"); }
+    {
+        h5::File f = h5::File::create((d / "foreign" / "case.h5").string());
+        f.create_group("/x");
+        f.save();
+    }
     m = message(d / "foreign");
     EXPECT_NE(m.find("not a Surge case file"), std::string::npos) << m;
     // Corrupt: garbage bytes; and a real case file cut in half.

@@ -81,6 +81,7 @@ TEST(SimulationIdentity, RestartFromSavedStateBitIdentical) {
         {
             h5::File f = h5::File::create(path);
             first->save_state(f, "/state");
+            f.save();
         }
         auto second = solver::Simulation::create(m);
         {
@@ -103,6 +104,7 @@ TEST(SimulationIdentity, LoadStateRejectsForeignState) {
         h5::File f = h5::File::create(path);
         auto sim3 = solver::Simulation::create(test::still_tank_3d(0.05, 0.05, 0.01, 1));
         sim3->save_state(f, "/state");
+        f.save();
     }
     auto sim2 = solver::Simulation::create(test::still_tank_2d(0.1, 0.1, 0.01, 1));
     const h5::File f = h5::File::open_read(path);
