@@ -26,6 +26,10 @@ void write_checkpoint(const fs::path& path, const Simulation& sim, const LoopSta
         f.set_attr("/runloop", "last_part_time", loop.last_part_time);
         f.set_attr("/runloop", "case_config", loop.case_config);
         f.set_attr("/runloop", "wall_seconds_before", loop.wall_seconds_before);
+        nlohmann::json logs{{"floating_bytes", loop.floating_bytes}, {"gauges", nlohmann::json::object()}};
+        for (const auto& [name, mark] : loop.gauges)
+            logs["gauges"][name] = {{"bytes", mark.bytes}, {"next_k", mark.next_k}};
+        f.set_attr("/runloop", "logs", logs.dump());
         std::vector<double> times;
         std::vector<std::int32_t> index;
         for (const auto& [t, i] : loop.pvd) {
@@ -59,11 +63,23 @@ LoopState read_checkpoint(const fs::path& path, Simulation& sim) {
     loop.last_part_time = f.attr_double("/runloop", "last_part_time");
     loop.case_config = f.attr_string("/runloop", "case_config");
     loop.wall_seconds_before = f.attr_double("/runloop", "wall_seconds_before");
+    try {
+        const auto logs = nlohmann::json::parse(f.attr_string("/runloop", "logs"));
+        loop.floating_bytes = logs.at("floating_bytes").get<long long>();
+        for (const auto& [name, mark] : logs.at("gauges").items())
+            loop.gauges[name] = GaugeMark{mark.at("bytes").get<long long>(), mark.at("next_k").get<long long>()};
+    } catch (const nlohmann::json::exception& e) {
+        throw RunError(path.string() + ": /runloop@logs is corrupt: " + e.what());
+    }
     const auto times = f.read<double>("/runloop/pvd_time");
     const auto index = f.read<std::int32_t>("/runloop/pvd_index");
     if (times.size() != index.size())
         throw RunError(path.string() + ": /runloop/pvd_time and pvd_index differ in length");
     for (std::size_t k = 0; k < times.size(); ++k) loop.pvd.emplace_back(times[k], index[k]);
+    const std::string bad = f.first_non_finite("/sim");
+    if (!bad.empty())
+        throw RunError(path.string() + ": " + bad + " is not a finite number (NaN or infinite): the "
+                       "state cannot be continued; run without --restart to start fresh");
     try {
         sim.load_state(f, "/sim");
     } catch (const RunError&) {

@@ -1,5 +1,7 @@
 // `surge run CASEDIR [--threads N] [--tmax T] [--tout T] [--restart] [--no-vtk]`
 #include "surge/solver/cli.hpp"
+
+#include "surge/core/cli_numbers.hpp"
 #include "surge/solver/run_loop.hpp"
 
 #include <memory>
@@ -14,12 +16,12 @@ void add_command(CLI::App& app) {
     auto no_vtk = std::make_shared<bool>(false);
     auto* cmd = app.add_subcommand("run", "Run the SPH solver on a case folder (writes CASEDIR/out)");
     cmd->add_option("CASEDIR", *casedir, "case folder made by `surge gencase`")->required();
-    cmd->add_option("--threads", opt->threads, "OpenMP threads (default: all cores)")
-        ->check(CLI::NonNegativeNumber);
+    cmd->add_option("--threads", opt->threads, "OpenMP threads (default: all cores; more than the cores are not used)")
+        ->check(cli::number_in(0, 1e6));
     auto* tmax_opt = cmd->add_option("--tmax", *tmax, "simulated time to reach, s (default: TimeMax)")
-                         ->check(CLI::NonNegativeNumber);
+                         ->check(cli::kNonNegative);
     auto* tout_opt = cmd->add_option("--tout", *tout, "output interval, s (default: TimeOut)")
-                         ->check(CLI::PositiveNumber);
+                         ->check(cli::kPositive);
     cmd->add_flag("--restart", opt->restart, "continue from CASEDIR/out/checkpoint.h5");
     cmd->add_flag("--no-vtk", *no_vtk, "write part_NNNN.h5 only (no .vtu, no parts.pvd)");
     cmd->callback([=] {

@@ -1,9 +1,6 @@
 #include "surge/solver/excluded_log.hpp"
 
-#include "surge/core/errors.hpp"
-
-#include <cerrno>
-#include <cstring>
+#include <cstdio>
 #include <string>
 
 namespace surge::solver {
@@ -11,46 +8,24 @@ namespace fs = std::filesystem;
 
 const char* ExcludedLog::header() { return "time,id,x,y,z,vx,vy,vz,rho,reason\n"; }
 
-ExcludedLog::ExcludedLog(const fs::path& path, long long keep_bytes) : path_(path) {
-    if (keep_bytes >= 0) {
-        std::error_code ec;
-        if (!fs::exists(path_))
-            throw RunError(path_.string() + ": missing (the checkpoint expects it to exist)");
-        if (static_cast<long long>(fs::file_size(path_)) < keep_bytes)
-            throw RunError(path_.string() + ": shorter than the checkpoint recorded (" +
-                           std::to_string(keep_bytes) + " bytes); it was changed after the run");
-        fs::resize_file(path_, static_cast<std::uintmax_t>(keep_bytes), ec);
-        if (ec) throw RunError(path_.string() + ": cannot truncate: " + ec.message());
-        f_ = std::fopen(path_.c_str(), "ab");
-        bytes_ = keep_bytes;
-    } else {
-        f_ = std::fopen(path_.c_str(), "wb");
-    }
-    if (!f_) throw RunError(path_.string() + ": cannot open for writing: " + std::strerror(errno));
-    if (keep_bytes < 0) {
-        std::fputs(header(), f_);
-        std::fflush(f_);
-        bytes_ = static_cast<long long>(std::strlen(header()));
-    }
-}
-
-ExcludedLog::~ExcludedLog() {
-    if (f_) std::fclose(f_);
+ExcludedLog::ExcludedLog(const fs::path& path, long long keep_bytes) : file_(path, keep_bytes) {
+    if (keep_bytes < 0) file_.append(header());
 }
 
 void ExcludedLog::append(const std::vector<ExcludedParticle>& rows) {
     if (rows.empty()) return;
+    std::string text;
+    char buf[512];
     for (const ExcludedParticle& e : rows) {
         // %.17g round-trips doubles, %.9g floats: the file is exact and deterministic.
-        int n = std::fprintf(f_, "%.17g,%u,%.17g,%.17g,%.17g,%.9g,%.9g,%.9g,%.9g,%s\n", e.time,
-                             static_cast<unsigned>(e.id), e.position.x(), e.position.y(),
-                             e.position.z(), e.velocity.x(), e.velocity.y(), e.velocity.z(),
-                             static_cast<double>(e.rho), to_string(e.reason));
-        if (n < 0) throw RunError(path_.string() + ": cannot write");
-        bytes_ += n;
-        ++rows_;
+        std::snprintf(buf, sizeof buf, "%.17g,%u,%.17g,%.17g,%.17g,%.9g,%.9g,%.9g,%.9g,%s\n", e.time,
+                      static_cast<unsigned>(e.id), e.position.x(), e.position.y(), e.position.z(),
+                      e.velocity.x(), e.velocity.y(), e.velocity.z(), static_cast<double>(e.rho),
+                      to_string(e.reason));
+        text += buf;
     }
-    if (std::fflush(f_) != 0) throw RunError(path_.string() + ": cannot write");
+    file_.append(text);   // all rows of the step or none
+    rows_ += rows.size();
 }
 
 }  // namespace surge::solver

@@ -25,22 +25,9 @@ Vec3 roll_pitch_yaw_deg(const Eigen::Quaterniond& q) {
     return {roll * deg, pitch * deg, yaw * deg};
 }
 
-FloatingLog::FloatingLog(const std::filesystem::path& file, const double* keep_until) : file_(file) {
-    std::string kept;
-    if (keep_until) {
-        std::ifstream in(file);
-        std::string line;
-        std::getline(in, line);  // header
-        while (std::getline(in, line)) {
-            if (line.empty()) continue;
-            const double t = std::strtod(line.c_str(), nullptr);
-            if (t <= *keep_until * (1 + 1e-12) + 1e-15) kept += line + "\n";
-        }
-    }
-    out_.open(file, std::ios::trunc);
-    if (!out_) throw RunError(file.string() + ": cannot write");
-    out_ << kFloatingCsvHeader << "\n" << kept;
-    out_.flush();
+FloatingLog::FloatingLog(const std::filesystem::path& file, long long keep_bytes)
+    : out_(file, keep_bytes) {
+    if (keep_bytes < 0) out_.append(std::string(kFloatingCsvHeader) + "\n");
 }
 
 void FloatingLog::append(double time, const std::vector<FloatingRecord>& bodies) {
@@ -49,6 +36,7 @@ void FloatingLog::append(double time, const std::vector<FloatingRecord>& bodies)
         std::snprintf(buf, sizeof buf, ",%.10g", v);
         os << buf;
     };
+    std::string rows;
     for (const FloatingRecord& b : bodies) {
         std::ostringstream os;
         std::snprintf(buf, sizeof buf, "%.10g", time);
@@ -64,10 +52,9 @@ void FloatingLog::append(double time, const std::vector<FloatingRecord>& bodies)
         num(os, b.orientation.z());
         for (const Vec3* v : {&b.fluid_force, &b.fluid_torque, &b.contact_force, &b.contact_torque})
             for (int k = 0; k < 3; ++k) num(os, (*v)[k]);
-        out_ << os.str() << "\n";
+        rows += os.str() + "\n";
     }
-    out_.flush();
-    if (!out_) throw RunError(file_.string() + ": write failed (disk full?)");
+    out_.append(rows);
 }
 
 }  // namespace surge::solver

@@ -9,20 +9,18 @@
 namespace surge::solver {
 
 RunLog::RunLog(const std::filesystem::path& path, std::ostream* console, std::ostream* errors)
-    : file_(path, std::ios::app), console_(console), errors_(errors) {
-    if (!file_) throw RunError(path.string() + ": cannot open for writing");
-}
+    : file_(AppendFile::open_existing(path)), console_(console), errors_(errors) {}
 
 void RunLog::line(const std::string& text) {
     if (console_) *console_ << text << std::endl;
-    file_ << text << std::endl;
+    file_.append(text + "\n");
 }
 
-void RunLog::file_only(const std::string& text) { file_ << text << std::endl; }
+void RunLog::file_only(const std::string& text) { file_.append(text + "\n"); }
 
 void RunLog::error(const std::string& text) {
     if (errors_) *errors_ << text << std::endl;
-    file_ << text << std::endl;
+    file_.append(text + "\n");
 }
 
 std::string format_duration(double s) {

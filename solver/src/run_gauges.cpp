@@ -31,6 +31,10 @@ void check_gauge(const Gauge& g, const CaseModel& m) {
         check_point(g, m, g.point0, "point0");
         check_point(g, m, g.point2, "point2");
         if (!(g.pointdp > 0)) throw RunError(where(g) + ": pointdp must be positive");
+        if ((g.point2.z() - g.point0.z()) / g.pointdp > kMaxColumnSamples)
+            throw RunError(where(g) + ": pointdp " + fmt(g.pointdp) + " m samples the segment more than " +
+                           fmt(kMaxColumnSamples) + " times (use at least " +
+                           fmt((g.point2.z() - g.point0.z()) / kMaxColumnSamples) + " m)");
         if (!(g.point2.z() > g.point0.z()))
             throw RunError(where(g) + ": point2 must lie above point0 (a vertical segment going up)");
         if (std::abs(g.point2.x() - g.point0.x()) > 1e-9 ||
@@ -44,33 +48,6 @@ void check_gauge(const Gauge& g, const CaseModel& m) {
     if (g.computedt < 0) throw RunError(where(g) + ": computedt must be >= 0");
     if (g.name.empty() || g.name.find_first_of("/\\") != std::string::npos)
         throw RunError(where(g) + ": the name must be non-empty and hold no '/' (it names the file)");
-}
-
-// Rows (after the header) whose time is at or before t_keep; returns the bytes kept.
-void cut_back(const fs::path& file, double t_keep) {
-    std::ifstream in(file);
-    if (!in) return;
-    std::ostringstream kept;
-    std::string line;
-    bool header = true;
-    while (std::getline(in, line)) {
-        if (header) {
-            kept << line << "\n";
-            header = false;
-            continue;
-        }
-        const double t = std::strtod(line.c_str(), nullptr);
-        if (t > t_keep) break;   // rows are in time order
-        kept << line << "\n";
-    }
-    in.close();
-    const fs::path tmp = file.string() + ".tmp";
-    {
-        std::ofstream o(tmp, std::ios::trunc);
-        o << kept.str();
-        if (!o) throw RunError(tmp.string() + ": cannot write");
-    }
-    fs::rename(tmp, file);
 }
 
 std::string header_of(const Gauge& g) {
@@ -115,7 +92,7 @@ bool GaugeRecorder::Active::due(double t) const {
 }
 
 GaugeRecorder::GaugeRecorder(const CaseModel& model, const fs::path& dir, double tout,
-                             std::optional<double> restart_time)
+                             const std::map<std::string, GaugeMark>* restart)
     : model_(model) {
     std::set<std::string> names;
     for (const Gauge& g : model.gauges) {
@@ -126,24 +103,23 @@ GaugeRecorder::GaugeRecorder(const CaseModel& model, const fs::path& dir, double
     if (model.gauges.empty()) return;
     std::error_code ec;
     fs::create_directories(dir, ec);
-    if (ec) throw RunError(dir.string() + ": cannot create folder: " + ec.message());
+    if (ec) throw OutputError(dir.string() + ": cannot create folder: " + ec.message(), ec.value());
     for (const Gauge& g : model.gauges) {
         Active a;
         a.gauge = g;
         a.dt = g.computedt > 0 ? g.computedt : tout;
-        a.file = dir / (g.name + ".csv");
-        if (restart_time && fs::exists(a.file)) {
-            cut_back(a.file, *restart_time);
-            a.next_k = static_cast<long long>(std::floor((*restart_time + 1e-9 * a.dt) / a.dt)) + 1;
-            a.out = std::make_unique<std::ofstream>(a.file, std::ios::app);
+        const fs::path file = dir / (g.name + ".csv");
+        const auto mark = restart ? restart->find(g.name) : std::map<std::string, GaugeMark>::const_iterator{};
+        if (restart && mark != restart->end()) {
+            a.out = std::make_unique<AppendFile>(file, mark->second.bytes);
+            a.next_k = mark->second.next_k;
         } else {
-            if (restart_time)   // a gauge added since: it starts now
-                a.next_k = static_cast<long long>(std::floor((*restart_time + 1e-9 * a.dt) / a.dt)) + 1;
-            a.out = std::make_unique<std::ofstream>(a.file, std::ios::trunc);
-            *a.out << header_of(g) << "\n";
+            if (restart)
+                throw RunError(file.string() + ": the checkpoint has no record of gauge '" + g.name +
+                               "'; run without --restart to start fresh");
+            a.out = std::make_unique<AppendFile>(file, -1);
+            a.out->append(header_of(g) + "\n");
         }
-        if (!*a.out) throw RunError(a.file.string() + ": cannot write");
-        a.out->flush();
         gauges_.push_back(std::move(a));
     }
 }
@@ -161,11 +137,19 @@ void GaugeRecorder::sample(const Snapshot& s) {
         if (!a.due(s.time)) continue;
         std::string row = fmt(s.time);
         for (const auto& v : measure_gauge(a.gauge, model_, s)) row += "," + (v ? fmt(*v) : "");
-        *a.out << row << "\n";
-        a.out->flush();
-        if (!*a.out) throw RunError(a.file.string() + ": cannot write (disk full?)");
+        a.out->append(row + "\n");
         a.next_k = static_cast<long long>(std::floor((s.time + 1e-9 * a.dt) / a.dt)) + 1;
     }
+}
+
+std::map<std::string, GaugeMark> GaugeRecorder::marks() const {
+    std::map<std::string, GaugeMark> m;
+    for (const auto& a : gauges_) m[a.gauge.name] = GaugeMark{a.out->bytes(), a.next_k};
+    return m;
+}
+
+void GaugeRecorder::sync() {
+    for (auto& a : gauges_) a.out->sync();
 }
 
 }  // namespace surge::solver

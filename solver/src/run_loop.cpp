@@ -1,16 +1,22 @@
 #include "surge/solver/run_loop.hpp"
 
 #include "surge/core/case_file.hpp"
+#include "surge/core/case_lock.hpp"
 #include "surge/core/errors.hpp"
+#include "surge/core/exit_codes.hpp"
 #include "surge/solver/checkpoint.hpp"
 #include "surge/solver/excluded_log.hpp"
+#include "surge/solver/input_check.hpp"
 #include "surge/solver/part_output.hpp"
 #include "surge/solver/progress.hpp"
 #include "surge/solver/run_gauges.hpp"
 #include "surge/solver/signals.hpp"
 
+#include <fcntl.h>
 #include <omp.h>
+#include <unistd.h>
 
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -28,14 +34,30 @@ const char* to_string(RunStatus s) {
     return "failed";
 }
 
+namespace {
+// Files of the run in progress itself, which stay in out/ (case_lock.hpp, Session).
+bool kept_in_place(const fs::path& p) {
+    const std::string n = p.filename().string();
+    return n == ".lock" || n == ".reserve";
+}
+}  // namespace
+
 fs::path move_old_output_aside(const fs::path& out) {
     std::error_code ec;
     if (!fs::exists(out)) return {};
-    if (fs::is_directory(out) && fs::is_empty(out)) return {};
+    bool any = false;
+    for (const auto& e : fs::directory_iterator(out)) any = any || !kept_in_place(e.path());
+    if (!any) return {};
     for (int n = 1;; ++n) {
         fs::path aside = out.parent_path() / (out.filename().string() + ".old-" + std::to_string(n));
         if (fs::exists(aside)) continue;
-        fs::rename(out, aside, ec);
+        // Entry by entry, so that out/.lock (held by this run) stays where it is.
+        std::vector<fs::path> entries;
+        for (const auto& e : fs::directory_iterator(out))
+            if (!kept_in_place(e.path())) entries.push_back(e.path());
+        fs::create_directory(aside, ec);
+        for (const fs::path& e : entries)
+            if (!ec) fs::rename(e, aside / e.filename(), ec);
         if (ec) throw RunError(out.string() + ": cannot move the previous output aside: " + ec.message());
         return aside;
     }
@@ -65,12 +87,29 @@ CaseModel read_case(const fs::path& casedir) {
     }
 }
 
+// out/.reserve: disk space held from the start of a run and given back at its end, so that
+// a run stopped by a full disk can still write its last log lines and run_summary.json.
+constexpr off_t kReserveBytes = 256 * 1024;
+
+void make_reserve(const fs::path& file) {
+    const int fd = ::open(file.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+    int err = fd < 0 ? errno : ::posix_fallocate(fd, 0, kReserveBytes);
+    if (fd >= 0) ::close(fd);
+    if (err) {
+        ::unlink(file.c_str());
+        throw OutputError(file.string() + ": cannot reserve " + std::to_string(kReserveBytes / 1024) +
+                              " KiB for the end of the run: " + std::strerror(err),
+                          err);
+    }
+}
+
 // One run of the loop: the state that lives between the steps.
 class Session {
 public:
     explicit Session(const RunOptions& o)
         : opt_(o), console_(o.console ? o.console : &std::cout),
           errors_(o.console ? o.console : &std::cerr) {}
+    ~Session() { release_reserve(); }
     RunOutcome run();
 
 private:
@@ -83,7 +122,12 @@ private:
     void checkpoint();
     bool output_due() const { return sim_->time() + eps_ >= loop_.next_out_k * tout_; }
     RunOutcome finish(RunStatus status, int exit_code, const std::string& message);
+    RunSummary summary(const std::string& status, const std::string& message) const;
     std::string last_part_text() const;
+    void release_reserve() {
+        if (!reserve_.empty()) ::unlink(reserve_.c_str());
+        reserve_.clear();
+    }
 
     RunOptions opt_;
     std::ostream* console_;
@@ -107,6 +151,9 @@ private:
     std::unique_ptr<Progress> progress_;
     fs::path moved_aside_;
     std::vector<int> dropped_parts_;
+    std::unique_ptr<CaseLock> lock_;   // out/.lock, for the whole run
+    fs::path reserve_;                 // out/.reserve while held
+    std::string threads_note_;
 };
 
 void Session::setup() {
@@ -121,7 +168,15 @@ void Session::setup() {
     if (!(tmax_ >= 0) || !std::isfinite(tmax_))
         throw RunError("TimeMax must be >= 0 (got " + fmt("%g", tmax_) + "; set --tmax)");
 
-    threads_ = opt_.threads > 0 ? opt_.threads : omp_get_num_procs();
+    // More threads than cores only slows an SPH step down (and tens of thousands make the
+    // OpenMP runtime fail); results do not depend on the count.
+    const int cores = omp_get_num_procs();
+    threads_ = opt_.threads > 0 ? opt_.threads : cores;
+    if (threads_ > cores) {
+        threads_note_ = "note: --threads " + std::to_string(opt_.threads) + " is more than the " +
+                        std::to_string(cores) + " cores available: using " + std::to_string(cores);
+        threads_ = cores;
+    }
     omp_set_num_threads(threads_);
 
     out_ = opt_.casedir / kOutDirName;
@@ -129,15 +184,18 @@ void Session::setup() {
     if (opt_.restart && !fs::exists(ckpt))
         throw RunError(ckpt.string() + ": no checkpoint to restart from (run without --restart "
                                        "to start fresh)");
+    if (!opt_.restart) check_initial_particles(model_, (opt_.casedir / kCaseFileName).string());
+    lock_ = std::make_unique<CaseLock>(opt_.casedir, "surge run");
     sim_ = opt_.make_simulation ? opt_.make_simulation(model_) : Simulation::create(model_);
     if (!sim_) throw RunError("the solver could not be set up for this case");
     if (opt_.restart) {
+        make_reserve(out_ / ".reserve");
+        reserve_ = out_ / ".reserve";
         start_from_checkpoint();
     } else {
         moved_aside_ = move_old_output_aside(out_);
-        std::error_code ec;
-        fs::create_directories(out_, ec);
-        if (ec) throw RunError(out_.string() + ": cannot create folder: " + ec.message());
+        make_reserve(out_ / ".reserve");
+        reserve_ = out_ / ".reserve";
         start_fresh();
     }
 }
@@ -146,9 +204,9 @@ void Session::start_fresh() {
     log_ = std::make_unique<RunLog>(out_ / "run.log", console_, errors_);
     excluded_ = std::make_unique<ExcludedLog>(out_ / "excluded.csv");
     pvd_ = std::make_unique<PvdSeries>(out_ / "parts.pvd");
-    gauges_ = std::make_unique<GaugeRecorder>(model_, out_ / "gauges", tout_, std::nullopt);
+    gauges_ = std::make_unique<GaugeRecorder>(model_, out_ / "gauges", tout_, nullptr);
     if (!sim_->floating_records().empty())
-        floating_ = std::make_unique<FloatingLog>(out_ / "floating.csv", nullptr);
+        floating_ = std::make_unique<FloatingLog>(out_ / "floating.csv", -1);
     loop_.tout = tout_;
     eps_ = 1e-9 * tout_;
     loop_.next_out_k = 0;
@@ -158,7 +216,7 @@ void Session::start_fresh() {
 void Session::start_from_checkpoint() {
     const fs::path ckpt = out_ / kCheckpointFileName;
     const std::string config = loop_.case_config;
-    loop_ = read_checkpoint(ckpt, *sim_);
+    loop_ = read_checkpoint(ckpt, *sim_);   // refuses non-finite state before load_state
     if (loop_.case_config != config)
         throw RunError(ckpt.string() + ": written for a different case.h5 (the case was "
                                        "regenerated?); run without --restart to start fresh");
@@ -182,10 +240,13 @@ void Session::start_from_checkpoint() {
     std::vector<std::pair<double, std::string>> entries;
     for (const auto& [t, k] : loop_.pvd) entries.emplace_back(t, part_stem(k) + ".vtu");
     pvd_->set(std::move(entries));
-    gauges_ = std::make_unique<GaugeRecorder>(model_, out_ / "gauges", tout_, sim_->time());
+    // Cut back to the lengths at the checkpoint, not by the rows' printed times (a time
+    // printed to 10 digits can round above the checkpoint's and lose its row).
+    gauges_ = std::make_unique<GaugeRecorder>(model_, out_ / "gauges", tout_, &loop_.gauges);
     if (!sim_->floating_records().empty()) {
-        const double t = sim_->time();
-        floating_ = std::make_unique<FloatingLog>(out_ / "floating.csv", &t);
+        if (loop_.floating_bytes < 0)
+            throw RunError(ckpt.string() + ": has no record of floating.csv; run without --restart");
+        floating_ = std::make_unique<FloatingLog>(out_ / "floating.csv", loop_.floating_bytes);
     }
     if (opt_.vtk) pvd_->rewrite();
 }
@@ -198,6 +259,8 @@ void Session::log_settings() {
     if (!moved_aside_.empty())
         log_->line("note: the previous output was moved to " + moved_aside_.string() +
                    " (nothing was deleted)");
+    if (!lock_->stale().empty()) log_->line("note: " + lock_->stale());
+    if (!threads_note_.empty()) log_->line(threads_note_);
     for (int k : dropped_parts_)
         log_->line("note: removed " + part_stem(k) + " (written after the checkpoint; remade)");
     if (opt_.restart)
@@ -250,7 +313,14 @@ void Session::sample_gauges() {
 }
 
 void Session::checkpoint() {
+    // The logs the checkpoint measures are made durable first: after a power loss the
+    // checkpoint never refers to rows that are not on the disk.
+    excluded_->sync();
+    if (floating_) floating_->sync();
+    gauges_->sync();
     loop_.excluded_bytes = excluded_->bytes();
+    loop_.floating_bytes = floating_ ? floating_->bytes() : -1;
+    loop_.gauges = gauges_->marks();
     const double wall = progress_ ? progress_->elapsed_s() : 0;
     LoopState saved = loop_;
     saved.wall_seconds_before = loop_.wall_seconds_before + wall;
@@ -263,15 +333,11 @@ std::string Session::last_part_text() const {
            fmt("%.6g", loop_.last_part_time) + " s)";
 }
 
-RunOutcome Session::finish(RunStatus status, int exit_code, const std::string& message) {
-    RunOutcome r;
-    r.status = status;
-    r.exit_code = exit_code;
-    r.message = message;
-    RunSummary& m = r.summary;
+RunSummary Session::summary(const std::string& status, const std::string& message) const {
+    RunSummary m;
     const Counters& c = sim_->counters();
     m.case_name = model_.name;
-    m.status = to_string(status);
+    m.status = status;
     m.message = message;
     m.restarted = opt_.restart;
     m.threads = threads_;
@@ -293,8 +359,34 @@ RunOutcome Session::finish(RunStatus status, int exit_code, const std::string& m
     m.started_utc = started_utc_;
     m.finished_utc = utc_now();
     m.derive();
+    return m;
+}
+
+RunOutcome Session::finish(RunStatus status, int exit_code, const std::string& message) {
+    RunOutcome r;
+    r.status = status;
+    r.exit_code = exit_code;
+    r.message = message;
+    // The space held since the start is what the last lines and the summary need when
+    // the disk is full.
+    release_reserve();
+    RunSummary& m = r.summary = summary(to_string(status), message);
+    // Writing the log may fail too (disk full): the console has the lines all the same
+    // (RunLog shows a line before it writes it).
+    bool log_ok = true;
+    auto say = [&](const std::string& text, bool error) {
+        if (!log_ok) {
+            (error ? *errors_ : *console_) << text << std::endl;
+            return;
+        }
+        try {
+            error ? log_->error(text) : log_->line(text);
+        } catch (const std::exception&) {
+            log_ok = false;
+        }
+    };
     // A failure's message comes last, where the eye lands; a success's first.
-    if (status != RunStatus::Failed) log_->line(message);
+    if (status != RunStatus::Failed) say(message, false);
     std::ostringstream s;
     s << "  " << m.steps_this_run << " steps (" << m.steps << " in all), simulated "
       << fmt("%.6g", m.time_start) << " -> " << fmt("%.6g", m.simulated_seconds) << " s, wall "
@@ -305,9 +397,14 @@ RunOutcome Session::finish(RunStatus status, int exit_code, const std::string& m
       << "  dtmin steps " << m.dtmin_steps << ", excluded " << m.excluded << ", peak memory "
       << fmt("%.1f", m.peak_memory_bytes / 1048576.0) << " MiB, solver memory "
       << fmt("%.1f", m.memory_per_particle_bytes) << " bytes/particle";
-    log_->line(s.str());
-    if (status == RunStatus::Failed) log_->error("surge run: error: " + message);
-    m.write(out_ / "run_summary.json");
+    say(s.str(), false);
+    if (status == RunStatus::Failed) say("surge run: error: " + message, true);
+    try {
+        m.write(out_ / "run_summary.json");
+    } catch (const std::exception& e) {
+        *errors_ << "surge run: error: " << e.what() << std::endl;
+        if (r.exit_code == exit_code::kOk) r.exit_code = exit_code::kOutput;
+    }
     return r;
 }
 
@@ -321,6 +418,8 @@ RunOutcome Session::run() {
     pairs0_ = sim_->counters().pair_interactions;
     t0_ = sim_->time();
     log_settings();
+    // A summary from the start, so that one exists (status "running") whatever happens.
+    summary("running", "running since " + started_utc_).write(out_ / "run_summary.json");
     progress_ = std::make_unique<Progress>(t0_, steps0_, tmax_, particles0_,
                                            opt_.progress_interval_s);
     try {
@@ -377,9 +476,16 @@ RunOutcome Session::run() {
         return finish(RunStatus::Finished, 0,
                       "finished at t = " + fmt("%.9g", sim_->time()) + " s, step " +
                           std::to_string(sim_->counters().steps));
+    } catch (const OutputError& e) {
+        // Disk full, I/O error: the file named was left as it was (atomic writes) or cut
+        // back to its last whole row; the checkpoint is the last one written whole.
+        return finish(RunStatus::Failed, exit_code::kOutput,
+                      std::string(e.what()) + " (at step " +
+                          std::to_string(sim_->counters().steps) + "; last good part file: " +
+                          last_part_text() + "; once there is space, continue with `surge run " +
+                          opt_.casedir.string() + " --restart`)");
     } catch (const std::exception& e) {
-        // Output failures (disk full, ...): say so, keep what was written.
-        return finish(RunStatus::Failed, 1,
+        return finish(RunStatus::Failed, exit_code::kError,
                       std::string(e.what()) + " (at step " +
                           std::to_string(sim_->counters().steps) + "; last good part file: " +
                           last_part_text() + ")");

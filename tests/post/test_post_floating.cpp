@@ -19,8 +19,9 @@ std::filesystem::path temp_csv(const char* name) {
 
 TEST(PostFloating, SummaryOfASlidingAndATurningBody) {
     const auto file = temp_csv("summary");
+    long long bytes_at_04 = 0;   // the file's length after the row of t = 0.4
     {
-        solver::FloatingLog log(file, nullptr);
+        solver::FloatingLog log(file, -1);
         for (int k = 0; k <= 10; ++k) {
             const double t = 0.1 * k;
             solver::FloatingRecord a;  // slides 3 cm along x, speed up to 0.05 m/s
@@ -32,6 +33,7 @@ TEST(PostFloating, SummaryOfASlidingAndATurningBody) {
             b.center = Vec3(1.0 + 0.001 * k, 0, 0.01);
             b.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(0.05 * M_PI * k, Vec3::UnitY()));
             log.append(t, {a, b});
+            if (k == 4) bytes_at_04 = log.bytes();
         }
     }
     const auto s = post::summarize_floating_csv(file, 0.0025);
@@ -46,11 +48,8 @@ TEST(PostFloating, SummaryOfASlidingAndATurningBody) {
     EXPECT_EQ(s[1].mode, "rolling/overturned");
     EXPECT_EQ(post::transport_mode(0.001, 1, 0.0025), "none");
     EXPECT_EQ(post::transport_mode(0.002, 1, 0.0025), "sliding");
-    // Restart keeps rows up to the checkpoint time only.
-    {
-        const double t = 0.45;
-        solver::FloatingLog again(file, &t);
-    }
+    // Restart keeps the rows up to the checkpoint only (its recorded length).
+    { solver::FloatingLog again(file, bytes_at_04); }
     const auto r = post::summarize_floating_csv(file, 0.0025);
     EXPECT_NEAR(r[0].t1, 0.4, 1e-12);
     std::filesystem::remove(file);

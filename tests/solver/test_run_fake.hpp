@@ -19,6 +19,7 @@ struct FakeScript {
     std::uint64_t blow_up_at_step = 0;              // 0: never
     std::uint32_t blow_up_particle = 0;
     std::map<std::uint64_t, std::uint32_t> exclude; // step -> particle id to exclude
+    bool floating = false;                          // one floating body (out/floating.csv)
 };
 
 class FakeSimulation : public solver::Simulation {
@@ -63,6 +64,17 @@ public:
         auto out = std::move(pending_);
         pending_.clear();
         return out;
+    }
+    // A body whose state is a function of time, so that every row of floating.csv differs.
+    std::vector<solver::FloatingRecord> floating_records() const override {
+        if (!script_.floating) return {};
+        solver::FloatingRecord r;
+        r.mk = 12;
+        r.mkbound = 1;
+        r.mass = 2;
+        r.center = Vec3(time_, 0, std::sin(7 * time_));
+        r.lin_vel = Vec3(1, 0, 7 * std::cos(7 * time_));
+        return {r};
     }
     solver::Snapshot snapshot() const override {
         solver::Snapshot s;

@@ -17,7 +17,10 @@
 #include <vtkUnstructuredGrid.h>
 #include <vtkXMLUnstructuredGridReader.h>
 
+#include <algorithm>
+#include <cmath>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 using namespace surge;
@@ -405,4 +408,101 @@ TEST(RunLoop, RestartRefusesAForeignCheckpointOrANewTout) {
             << e.what();
     }
     EXPECT_TRUE(fs::exists(r.out() / "part_0002.h5")) << "a refused restart changes nothing";
+}
+
+// Issue 17, item 3. floating.csv prints times with 10 digits and the gauge files with 9:
+// about half the checkpoint times print rounded up, and a restart that cut the files back
+// by printed time dropped the row written at the checkpoint itself (11 rows instead of
+// 12). Restarts from output checkpoints (a run extended with --tmax) and from stops at
+// arbitrary steps (a gauge sampling every step has a row there) must both give the files
+// of an uninterrupted run, byte for byte.
+TEST(RunLoop, RestartKeepsTheRowsAtTheCheckpointInFloatingAndGaugeFiles) {
+    CaseModel m = test::fake_case();
+    m.domain.min = Vec3(-1, 0, -1);   // gauges must lie inside a domain
+    m.domain.max = Vec3(1, 0, 1);
+    Gauge every_step;
+    every_step.kind = "velocity";
+    every_step.name = "probe";
+    every_step.point0 = every_step.point2 = Vec3(0.12, 0, 0.02);
+    every_step.computedt = 1e-6;   // due at every step (dt ~ 1e-3)
+    m.gauges.push_back(every_step);
+    FakeScript script;
+    script.floating = true;
+    FakeRun full(m);
+    ASSERT_EQ(full.run(script).status, RunStatus::Finished);
+    const std::string floating = slurp(full.out() / "floating.csv"), gauge = slurp(full.out() / "gauges" / "probe.csv");
+    ASSERT_EQ(std::count(floating.begin(), floating.end(), '\n'), 1 + 6) << "header + 6 outputs";
+    for (double tmax : {0.02, 0.04, 0.06, 0.08}) {   // each ends on an output (and its row)
+        FakeRun split(m);
+        ASSERT_EQ(split.run(script, false, tmax).status, RunStatus::Finished);
+        ASSERT_EQ(split.run(script, true).status, RunStatus::Finished);
+        EXPECT_EQ(slurp(split.out() / "floating.csv"), floating) << "extended from tmax " << tmax;
+        EXPECT_EQ(slurp(split.out() / "gauges" / "probe.csv"), gauge) << "extended from tmax " << tmax;
+    }
+    for (std::uint64_t stop : {23u, 37u, 41u, 58u}) {   // the gauge has a row at the stop
+        FakeRun split(m);
+        ASSERT_EQ(split.run(script, false, {}, stop).status, RunStatus::Interrupted);
+        ASSERT_EQ(split.run(script, true).status, RunStatus::Finished);
+        EXPECT_EQ(slurp(split.out() / "gauges" / "probe.csv"), gauge) << "stopped at step " << stop;
+        EXPECT_EQ(slurp(split.out() / "floating.csv"), floating) << "stopped at step " << stop;
+    }
+}
+
+// Issue 17, item 5: what the solver would take on trust is checked before the first step
+// and nothing is written (no part_0000 with a NaN in it).
+TEST(RunLoop, NonFiniteOrOutOfDomainParticlesAreRefusedBeforeTheFirstStep) {
+    auto refusal = [](CaseModel m) {
+        FakeRun r(m);
+        try {
+            r.run();
+        } catch (const RunError& e) {
+            EXPECT_FALSE(fs::exists(r.out() / "part_0000.h5")) << e.what();
+            return std::string(e.what());
+        }
+        return std::string("no error");
+    };
+    CaseModel m = test::fake_case();
+    m.domain.min = Vec3(-1, 0, -1);
+    m.domain.max = Vec3(1, 0, 1);
+    CaseModel nan_pos = m;
+    nan_pos.particles.pos[3 * 7 + 2] = std::nan("");
+    std::string e = refusal(nan_pos);
+    EXPECT_NE(e.find("case.h5: particle id 7"), std::string::npos) << e;
+    EXPECT_NE(e.find("position"), std::string::npos) << e;
+    CaseModel nan_rho = m;
+    nan_rho.particles.rho[12] = std::nanf("");
+    e = refusal(nan_rho);
+    EXPECT_NE(e.find("particle id 12"), std::string::npos) << e;
+    EXPECT_NE(e.find("density"), std::string::npos) << e;
+    CaseModel far = m;
+    far.particles.pos[3 * 20] = 1.3e6;
+    far.particles.pos[3 * 21] = 1e6;
+    e = refusal(far);
+    EXPECT_NE(e.find("particle id 20"), std::string::npos) << e;
+    EXPECT_NE(e.find("outside the case domain"), std::string::npos) << e;
+    EXPECT_NE(e.find("and 1 more"), std::string::npos) << e;
+    EXPECT_EQ(refusal(m), "no error") << "the same case without the faults runs";
+}
+
+// Issue 17, item 5 (checkpoint): a NaN in the saved state is refused before load_state
+// (ODE aborts on a NaN quaternion; the SPH state would run on and write NaN).
+TEST(RunLoop, NonFiniteCheckpointStateIsRefusedBeforeTheRestart) {
+    FakeRun r;
+    ASSERT_EQ(r.run({}, false, 0.05).status, RunStatus::Finished);
+    const fs::path ckpt = r.out() / "checkpoint.h5";
+    {
+        h5::File f = h5::File::open_update(ckpt.string());
+        auto pos = f.read<double>("/sim/particles/pos", 3);
+        pos[3 * 9 + 2] = std::numeric_limits<double>::infinity();
+        f.write("/sim/particles/pos", pos, 3);
+        f.save();
+    }
+    try {
+        r.run({}, true, 0.1);
+        FAIL() << "expected RunError";
+    } catch (const RunError& e) {
+        const std::string m = e.what();
+        EXPECT_NE(m.find("checkpoint.h5: /sim/particles/pos row 9 is not a finite number"), std::string::npos) << m;
+    }
+    EXPECT_FALSE(fs::exists(r.out() / "part_0003.h5"));
 }

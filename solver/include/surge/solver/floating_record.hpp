@@ -2,11 +2,11 @@
 #pragma once
 
 #include "surge/core/case_model.hpp"
+#include "surge/core/staging.hpp"
 
 #include <Eigen/Geometry>
 
 #include <filesystem>
-#include <fstream>
 #include <vector>
 
 namespace surge::solver {
@@ -37,14 +37,17 @@ Vec3 roll_pitch_yaw_deg(const Eigen::Quaterniond& q);
 // In 2-D cases forces and masses are per metre of width (the SPH sums are).
 class FloatingLog {
 public:
-    // Fresh: writes the header. Restart (`keep_until` given): keeps the rows written up to
-    // that time (the checkpoint's) and drops later ones, which the rerun writes again.
-    FloatingLog(const std::filesystem::path& file, const double* keep_until);
+    // Fresh (keep_bytes < 0): writes the header. Restart: cuts the file back to the length
+    // the checkpoint recorded (the rows written up to it, exactly) and goes on from there;
+    // the rows after it are written again by the rerun.
+    FloatingLog(const std::filesystem::path& file, long long keep_bytes);
+    // One row per body, all of them or none (a failed write is cut back).
     void append(double time, const std::vector<FloatingRecord>& bodies);
+    long long bytes() const { return out_.bytes(); }
+    void sync() { out_.sync(); }
 
 private:
-    std::filesystem::path file_;
-    std::ofstream out_;
+    AppendFile out_;
 };
 
 extern const char* const kFloatingCsvHeader;

@@ -50,6 +50,10 @@ std::vector<std::uint32_t> near_vertical_line(const FluidCloud& c, const GaugeKe
 double kernel_sum(const FluidCloud& c, const std::vector<std::uint32_t>& near,
                   const GaugeKernel& k, double x, double y, double z);
 
+// The most samples free_surface_elevation is asked to take on one segment (post gauges
+// --dz, in-run pointdp): finer steps only cost time, the kernel sum being smooth over dp.
+inline constexpr double kMaxColumnSamples = 1e6;
+
 std::optional<double> free_surface_elevation(const FluidCloud& c,
                                              const std::vector<std::uint32_t>& near,
                                              const GaugeKernel& k, double x, double y, double z0,

@@ -3,10 +3,11 @@
 // and every few wall seconds in between (Progress).
 #pragma once
 
+#include "surge/core/staging.hpp"
+
 #include <chrono>
 #include <cstdint>
 #include <filesystem>
-#include <fstream>
 #include <ostream>
 #include <string>
 
@@ -16,13 +17,16 @@ class RunLog {
 public:
     // Appends to path (a restart adds to the log of the run it continues).
     // console and errors: where lines and errors are shown (std::cout / std::cerr).
+    // Each line is shown first, then appended to the file whole (OutputError when the file
+    // cannot take it: the console has the line all the same).
     RunLog(const std::filesystem::path& path, std::ostream* console, std::ostream* errors);
-    void line(const std::string& text);      // console + file, flushed
+    void line(const std::string& text);      // console + file
     void file_only(const std::string& text); // settings and the like, not worth the screen
     void error(const std::string& text);     // console error stream + file
+    void sync() { file_.sync(); }
 
 private:
-    std::ofstream file_;
+    AppendFile file_;
     std::ostream* console_;
     std::ostream* errors_;
 };

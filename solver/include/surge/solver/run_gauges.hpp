@@ -8,17 +8,18 @@
 //    Columns: time [s], vx [m/s], vy [m/s], vz [m/s].
 // An empty cell means the gauge saw no water (never a number). A gauge samples at the first
 // step whose time reaches k * computedt (computedt 0: TimeOut), within [start, end]
-// (end < 0: to the end of the run). Rows are flushed as written, so a checkpoint never
-// refers to rows that are not on disk; on --restart each file is cut back to the rows at or
-// before the checkpoint time and continued, which makes it identical to an uninterrupted
-// run's.
+// (end < 0: to the end of the run). Rows are written whole (a failed write is cut back) and
+// each file's length and next sample index go into the checkpoint; on --restart each file
+// is cut back to exactly that length and continued from that index, which makes it
+// identical to an uninterrupted run's (no row is judged by its printed time).
 #pragma once
 
 #include "surge/core/case_model.hpp"
+#include "surge/core/staging.hpp"
 #include "surge/solver/simulation.hpp"
 
 #include <filesystem>
-#include <fstream>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -30,28 +31,37 @@ namespace surge::solver {
 std::vector<std::optional<double>> measure_gauge(const Gauge& g, const CaseModel& model,
                                                  const Snapshot& s);
 
+// Where a gauge's file stood at a checkpoint: its length and the index k of its next
+// sample (due at k * computedt).
+struct GaugeMark {
+    long long bytes = -1;
+    long long next_k = 0;
+};
+
 class GaugeRecorder {
 public:
     // Checks every gauge (inside the case domain, pointdp > 0, unique names, a segment
-    // that goes up) and throws RunError naming the gauge otherwise. Fresh run
-    // (restart_time empty): creates `dir` and the files with their headers. Restart: cuts
-    // each file back to the rows with time <= *restart_time.
+    // that goes up) and throws RunError naming the gauge otherwise. Fresh run (restart
+    // null): creates `dir` and the files with their headers. Restart: cuts each file back
+    // to the length recorded for its gauge name and goes on from its next_k.
     GaugeRecorder(const CaseModel& model, const std::filesystem::path& dir, double tout,
-                  std::optional<double> restart_time);
+                  const std::map<std::string, GaugeMark>* restart);
     ~GaugeRecorder();
     bool empty() const { return gauges_.empty(); }
     // True when some gauge is due at simulated time t.
     bool due(double t) const;
     // Samples every gauge due at s.time and appends its row.
     void sample(const Snapshot& s);
+    // Each gauge's mark now (for the checkpoint), by gauge name.
+    std::map<std::string, GaugeMark> marks() const;
+    void sync();   // makes the rows durable (before a checkpoint)
 
 private:
     struct Active {
         Gauge gauge;
         double dt = 0;
         long long next_k = 0;
-        std::filesystem::path file;
-        std::unique_ptr<std::ofstream> out;
+        std::unique_ptr<AppendFile> out;
         bool due(double t) const;
     };
     const CaseModel& model_;

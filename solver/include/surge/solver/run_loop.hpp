@@ -37,7 +37,7 @@ const char* to_string(RunStatus s);
 
 struct RunOutcome {
     RunStatus status = RunStatus::Failed;
-    int exit_code = 1;      // 0 finished, 1 failed, 128 + signal when interrupted
+    int exit_code = 1;      // core/exit_codes.hpp: 0 finished, 1 failed, 3 output failure, 128 + signal
     std::string message;    // one line, also in run.log and run_summary.json
     RunSummary summary;
 };
