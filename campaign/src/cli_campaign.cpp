@@ -4,6 +4,7 @@
 #include "surge/campaign/cli.hpp"
 #include "surge/campaign/engine.hpp"
 #include "surge/campaign/study.hpp"
+#include "surge/core/cli_numbers.hpp"
 
 #include <memory>
 
@@ -26,14 +27,14 @@ void add_command(CLI::App& app) {
     cmd->add_option("--jobs", a->jobs,
                     "local: cases at once, each with max(1, cores/N) threads (default 1); slurm: "
                     "array tasks running at once (default: no limit)")
-        ->check(CLI::PositiveNumber);
+        ->check(cli::number_in(1, 1e6));
     cmd->add_flag("--dry-run", a->dry_run, "print the cases and their commands (slurm: write the job scripts), run nothing");
     cmd->add_option("-o,--output", a->outdir, "campaign folder (default: ./campaign_NAME)");
     cmd->add_flag("--no-plot", a->no_plot, "do not run scripts/plot_displacement.py on results.csv");
     // The per-case form both engines run (one job of the campaign); not for users.
     cmd->add_option("--case", a->case_id, "run one case of the study (used by the engines)")->group("");
     cmd->add_option("--threads", a->threads, "threads of the case's run (with --case)")->group("")
-        ->check(CLI::PositiveNumber);
+        ->check(cli::number_in(1, 1e6));
     cmd->callback([a] {
         const Study s = read_study(a->study);
         CampaignOptions o;

@@ -1,6 +1,7 @@
 #include "xml_util.hpp"
 
 #include "surge/core/errors.hpp"
+#include "surge/core/xml_load.hpp"
 
 #include <cmath>
 #include <cstdlib>
@@ -13,15 +14,7 @@ void fail(const std::string& file, const Elem* e, const std::string& msg) {
     throw InputError(file, e ? e->GetLineNum() : 0, e ? e->Name() : "", msg);
 }
 
-void load(tinyxml2::XMLDocument& doc, const std::string& file) {
-    if (doc.LoadFile(file.c_str()) != tinyxml2::XML_SUCCESS) {
-        const char* why = doc.ErrorStr();
-        throw InputError(file, doc.ErrorLineNum(), "",
-                         doc.ErrorID() == tinyxml2::XML_ERROR_FILE_NOT_FOUND
-                             ? std::string("cannot open the file")
-                             : std::string("not well-formed XML (") + (why ? why : "?") + ")");
-    }
-}
+void load(tinyxml2::XMLDocument& doc, const std::string& file) { load_xml(doc, file); }
 
 void check_attributes(const std::string& file, const Elem* e, std::initializer_list<const char*> known) {
     for (const tinyxml2::XMLAttribute* a = e->FirstAttribute(); a; a = a->Next()) {
@@ -52,7 +45,7 @@ double req_number(const std::string& file, const Elem* e, const char* name) {
     const char* v = e->Attribute(name);
     if (!v) fail(file, e, std::string("missing attribute ") + name);
     double d = 0;
-    if (!parse_number(v, d)) fail(file, e, std::string("attribute ") + name + "=\"" + v + "\" is not a number");
+    if (!parse_number(v, d)) fail(file, e, std::string("attribute ") + name + "=\"" + shown(v) + "\" is not a number");
     return d;
 }
 

@@ -48,7 +48,8 @@ std::vector<double> read_vdp(Env& env, const Elem* l) {
             if (ch != '*' && ch != ' ') t += ch;
         char* end = nullptr;
         const double d = std::strtod(t.c_str(), &end);
-        if (t.empty() || *end != '\0') fail(env.x.ctx, l, "cannot read vdp=\"" + attr_str(l, "vdp") + "\"");
+        if (t.empty() || *end != '\0' || !std::isfinite(d) || std::abs(d) > kMaxMagnitude)
+            fail(env.x.ctx, l, "cannot read " + quoted("vdp", l->Attribute("vdp")));
         v.push_back(d);
     }
     if (v.empty()) fail(env.x.ctx, l, "vdp needs at least one value");

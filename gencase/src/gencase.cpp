@@ -6,16 +6,59 @@
 #include "commands.hpp"
 
 #include "surge/core/case_file.hpp"
+#include "surge/core/case_lock.hpp"
+#include "surge/core/interrupt.hpp"
+#include "surge/core/memory.hpp"
 #include "surge/core/staging.hpp"
 #include "surge/core/vtk_io.hpp"
 
 #include <chrono>
+#include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <map>
+#include <memory>
+#include <new>
 #include <sstream>
 
 namespace surge::gencase {
+
+namespace {
+std::string g3(double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.3g", v);
+    return buf;
+}
+
+// Before the lattice is made: its size is known exactly, the particles at most one per
+// point. Refused when the lattice alone cannot fit; a note when the particles might not.
+void check_lattice_budget(const CaseXml& x, const CaseModel& m, double points, const Options& opt) {
+    const double lattice = points * Lattice::kBytesPerPoint, most = points * kBytesPerParticle;
+    const double avail = available_memory_bytes();
+    const std::string what = "dp " + g3(m.dp) + " m makes a lattice of " + g3(points) + " points (" +
+                             format_bytes(lattice) + ")";
+    if (points > 2.0e9 || lattice > avail)
+        xml::fail(x.ctx, x.definition,
+                  what + (points > 2.0e9 ? ", more than 2e9" : "") + " and only " + format_bytes(avail) +
+                      " of memory are available: use a larger dp or a smaller pointmin..pointmax");
+    if (!opt.quiet && lattice + most > avail)
+        std::cerr << "surge gencase: note: " << what << "; the particles could take up to "
+                  << format_bytes(most) << " (" << format_bytes(avail)
+                  << " available): the case is refused after the drawing if they do not fit\n";
+}
+
+// After the drawing, before the particles are built: their number is known.
+void check_particle_budget(const CaseXml& x, const CaseModel& m, const Lattice& lat) {
+    const double n = static_cast<double>(lat.occupied());
+    const double need = n * kBytesPerParticle + lat.size() * Lattice::kBytesPerPoint;
+    const double avail = available_memory_bytes();
+    if (need > avail)
+        xml::fail(x.ctx, x.definition,
+                  "dp " + g3(m.dp) + " m gives " + g3(n) + " particles, about " + format_bytes(need) +
+                      " to build and write, and only " + format_bytes(avail) +
+                      " of memory are available: use a larger dp");
+}
+}  // namespace
 
 CaseModel generate_case(const std::string& xml_path, const Options& opt, GenStats* stats) {
     const auto t0 = std::chrono::steady_clock::now();
@@ -24,6 +67,7 @@ CaseModel generate_case(const std::string& xml_path, const Options& opt, GenStat
     CaseModel m;
     CaseXml x = read_case_xml(xml_path, opt.dp_override, m);
     const double h = smoothing_length(m.constants, m.dim, m.dp);
+    check_lattice_budget(x, m, Lattice::count_points(m.pointref, m.pointmin, m.pointmax, m.dp, m.dim == 2), opt);
     Lattice lat(m.pointref, m.pointmin, m.pointmax, m.dp, m.dim == 2);
     st.lattice_points = lat.size();
     st.lattice_bytes = lat.size() * (sizeof(Cell) + sizeof(std::uint16_t));
@@ -31,6 +75,7 @@ CaseModel generate_case(const std::string& xml_path, const Options& opt, GenStat
         xml::fail(x.ctx, x.definition, "pointmin..pointmax holds no lattice point at this dp");
     Geometry geo;
     run_commands(x, m, h, lat, geo);
+    check_particle_budget(x, m, lat);
     build_particles(x, m, lat, geo, st);
     st.warnings = x.warnings;
     st.seconds_total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -122,6 +167,10 @@ std::string case_summary_text(const CaseModel& m, const GenStats& st) {
 
 void write_case_folder(const std::string& outdir, CaseModel& m, const GenStats& st) {
     namespace fs = std::filesystem;
+    // A signal while the folder is being written waits for the file in hand, then the
+    // staging folder is removed and OUTDIR is left as it was (core/interrupt.hpp).
+    InterruptGuard::Critical writing;
+    const std::string left = outdir + " was left as it was";
     StagingDir stage(outdir);
     const CaseModel* model = &m;
     bool has_mesh = false;
@@ -138,6 +187,7 @@ void write_case_folder(const std::string& outdir, CaseModel& m, const GenStats& 
         model = &adjusted;
     }
     write_case_file((stage.path() / kCaseFileName).string(), *model);
+    InterruptGuard::check(left.c_str());
     ParticleArrays& p = m.particles;
     const std::size_t n = p.size();
     {
@@ -162,14 +212,27 @@ void write_case_folder(const std::string& outdir, CaseModel& m, const GenStats& 
         }
         write_vtu((stage.path() / "case_preview.vtu").string(), p.pos, fields);
     }
+    InterruptGuard::check(left.c_str());
     write_text_atomic(stage.path() / "case_summary.json", case_summary_json(m, st).dump(2) + "\n");
+    InterruptGuard::check(left.c_str());
+    // gencase over a case folder that a run is writing into would pull it away under it.
+    std::unique_ptr<CaseLock> lock;
+    if (fs::exists(fs::path(outdir) / kCaseFileName)) lock = std::make_unique<CaseLock>(outdir, "surge gencase");
     stage.commit();
 }
 
 void run_gencase(const std::string& xml_path, const std::string& outdir, const Options& opt) {
+    const InterruptGuard guard;
     GenStats st;
-    CaseModel m = generate_case(xml_path, opt, &st);
-    write_case_folder(outdir, m, st);
+    CaseModel m;
+    try {
+        m = generate_case(xml_path, opt, &st);
+        write_case_folder(outdir, m, st);
+    } catch (const std::bad_alloc&) {
+        throw RunError(xml_path + ": out of memory generating the case (lattice " + g3(static_cast<double>(st.lattice_points)) +
+                       " points; about " + g3(kBytesPerParticle) + " bytes per particle are needed): use a larger dp; " +
+                       outdir + " was left as it was");
+    }
     if (!opt.quiet) {
         std::cout << case_summary_text(m, st);
         std::cout << "  Case folder: " << outdir << " (case.h5, case_preview.vtu, case_summary.json)\n";

@@ -13,8 +13,27 @@ namespace {
 constexpr double kRel = 1e-6;
 }  // namespace
 
+double Lattice::count_points(const Vec3& ref, const Vec3& pmin, const Vec3& pmax, double dp, bool planar) {
+    double total = 1;
+    for (int a = 0; a < 3; ++a) {
+        if (planar && a == 1) continue;
+        const double lo = std::ceil((pmin[a] - ref[a]) / dp - kRel);
+        const double hi = std::floor((pmax[a] - ref[a]) / dp + kRel);
+        total *= std::max(0.0, hi - lo + 1);
+    }
+    return total;
+}
+
+std::size_t Lattice::occupied() const {
+    std::size_t n = 0;
+    for (Cell c : kind) n += c != Cell::Void;
+    return n;
+}
+
 Lattice::Lattice(const Vec3& ref, const Vec3& pmin, const Vec3& pmax, double dp, bool planar)
     : dp_(dp), planar_(planar) {
+    if (!(count_points(ref, pmin, pmax, dp, planar) <= 2.0e9))
+        throw RunError("the lattice pointmin..pointmax at this dp has more than 2e9 points");
     std::array<long, 3> lo{};
     for (int a = 0; a < 3; ++a) {
         if (planar && a == 1) {
@@ -28,10 +47,6 @@ Lattice::Lattice(const Vec3& ref, const Vec3& pmin, const Vec3& pmax, double dp,
     }
     origin_ = {ref.x() + lo[0] * dp, planar ? pmin.y() : ref.y() + lo[1] * dp, ref.z() + lo[2] * dp};
     const double total = static_cast<double>(n_[0]) * n_[1] * n_[2];
-    if (total > 2.0e9)
-        throw RunError("the lattice pointmin..pointmax at this dp has " +
-                       std::to_string(static_cast<long long>(total)) +
-                       " points (more than 2e9): use a larger dp or a smaller domain");
     kind.assign(static_cast<std::size_t>(total), Cell::Void);
     mk.assign(static_cast<std::size_t>(total), 0);
 }

@@ -22,6 +22,12 @@ class Lattice {
 public:
     // planar: a 2-D case, one point in y (pointmin.y).
     Lattice(const Vec3& pointref, const Vec3& pointmin, const Vec3& pointmax, double dp, bool planar);
+    // The number of points such a lattice has, computed without making it (a double: it
+    // may be far beyond what fits in memory).
+    static double count_points(const Vec3& pointref, const Vec3& pointmin, const Vec3& pointmax,
+                               double dp, bool planar);
+    static constexpr double kBytesPerPoint = sizeof(Cell) + sizeof(std::uint16_t);
+    std::size_t occupied() const;   // points that are not void (the particles to come)
 
     double dp() const { return dp_; }
     bool planar() const { return planar_; }

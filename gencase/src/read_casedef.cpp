@@ -1,6 +1,8 @@
 // casedef: constantsdef, mkconfig, geometry/definition, floatings, properties, motion.
 #include "case_reader.hpp"
 
+#include "surge/core/xml_load.hpp"
+
 #include <cmath>
 #include <filesystem>
 #include <sstream>
@@ -11,6 +13,7 @@ using namespace xml;
 namespace {
 void read_definition(CaseXml& x, const Elem* e, double dp_override, CaseModel& m) {
     x.definition = e;
+    at_most_once(x.ctx, e, {"pointref", "pointmin", "pointmax"});
     m.dp = dp_override > 0 ? dp_override : req_double(x.ctx, e, "dp");
     if (!(m.dp > 0) || !std::isfinite(m.dp))
         fail(x.ctx, e, "dp must be a positive number (got " + attr_str(e, "dp") + ")");
@@ -50,6 +53,9 @@ void read_mkconfig(CaseXml& x, const Elem* e, CaseModel& m) {
 
 void read_constants(CaseXml& x, const Elem* e, CaseModel& m) {
     Constants& c = m.constants;
+    at_most_once(x.ctx, e, {"lattice", "gravity", "rhop0", "rhopgradient", "hswl", "gamma", "speedsystem",
+                            "coefsound", "speedsound", "coefh", "hdp", "cflnumber", "h", "b", "massbound",
+                            "massfluid"});
     for_children(x.ctx, e,
                  {"lattice", "gravity", "rhop0", "rhopgradient", "hswl", "gamma", "speedsystem",
                   "coefsound", "speedsound", "coefh", "hdp", "cflnumber", "h", "b", "massbound",
@@ -92,7 +98,13 @@ void read_constants(CaseXml& x, const Elem* e, CaseModel& m) {
                      }
                  });
     if (!(c.rhop0 > 0)) fail(x.ctx, child(e, "rhop0"), "rhop0 must be positive");
-    if (!(c.gamma > 0)) fail(x.ctx, child(e, "gamma"), "gamma must be positive");
+    if (!(c.gamma > 0 && c.gamma <= 20))
+        fail(x.ctx, child(e, "gamma"), "gamma must be in (0, 20] (7 for water; the Tait pressure is (rho/rho0)^gamma)");
+    if (!(c.cflnumber > 0 && c.cflnumber <= 1)) fail(x.ctx, child(e, "cflnumber"), "cflnumber must be in (0, 1]");
+    if (!(c.coefsound > 0)) fail(x.ctx, child(e, "coefsound"), "coefsound must be positive");
+    for (const auto& [name, v] : {std::pair<const char*, double>{"hswl", c.hswl}, {"speedsystem", c.speedsystem},
+                                  {"speedsound", c.speedsound}, {"coefh", c.coefh}, {"hdp", c.hdp}})
+        if (!(v >= 0)) fail(x.ctx, child(e, name), std::string(name) + " must be non-negative");
     if (!(c.coefh > 0) && !(c.hdp > 0)) fail(x.ctx, e, "coefh (or hdp) must be positive");
 }
 
@@ -104,6 +116,8 @@ void read_floatings(CaseXml& x, const Elem* e, CaseModel&) {
         d.body.mkbound = attr_int(x.ctx, f, "mkbound", 0);
         d.body.rhopbody = attr_double(x.ctx, f, "rhopbody", 0);
         d.property = attr_str(f, "property");
+        at_most_once(x.ctx, f, {"massbody", "masspart", "center", "inertia", "inertiafull", "translationDOF",
+                                "rotationDOF", "linearvelini", "angularvelini"});
         for_children(x.ctx, f,
                      {"massbody", "masspart", "center", "inertia", "inertiafull", "translationDOF",
                       "rotationDOF", "linearvelini", "angularvelini"},
@@ -179,7 +193,7 @@ std::vector<int> parse_mk_list(const CaseXml& x, const Elem* e, const std::strin
                 for (int v = a; v <= b; ++v) out.push_back(v);
             }
         } catch (const std::exception&) {
-            fail(x.ctx, e, "cannot read mk list \"" + s + "\"");
+            fail(x.ctx, e, "cannot read mk list \"" + shown(s) + "\"");
         }
     }
     return out;
@@ -198,8 +212,11 @@ void read_properties(CaseXml& x, const Elem* e) {
             namespace fs = std::filesystem;
             const fs::path file = fs::path(x.ctx.dir) / attr_str(k, "file");
             tinyxml2::XMLDocument doc;
-            if (doc.LoadFile(file.string().c_str()) != tinyxml2::XML_SUCCESS)
-                fail(x.ctx, k, "cannot read property file " + file.string());
+            try {
+                load_xml(doc, file.string());
+            } catch (const InputError& e) {
+                fail(x.ctx, k, std::string("cannot read property file: ") + e.what());
+            }
             CaseXml sub;
             sub.ctx = {file.string(), x.ctx.dir};
             for (const Elem* p = doc.RootElement()->FirstChildElement("property"); p;
@@ -231,14 +248,7 @@ CaseXml read_case_xml(const std::string& path, double dp_override, CaseModel& m)
     if (x.ctx.dir.empty()) x.ctx.dir = ".";
     if (!fs::exists(path)) throw InputError(path, 0, "", "file not found");
     x.doc = std::make_unique<tinyxml2::XMLDocument>();
-    const auto rc = x.doc->LoadFile(path.c_str());
-    if (rc != tinyxml2::XML_SUCCESS) {
-        std::string why = x.doc->ErrorStr() ? x.doc->ErrorStr() : "unreadable";
-        // tinyxml2 repeats the line in its message; keep only the reason.
-        const auto p = why.find(": ");
-        if (p != std::string::npos && why.rfind("Error=", 0) == 0) why = why.substr(p + 2);
-        throw InputError(path, x.doc->ErrorLineNum(), "", "malformed XML: " + why);
-    }
+    load_xml(*x.doc, path);
     x.root = x.doc->RootElement();
     if (!x.root || std::string(x.root->Name()) != "case")
         fail(x.ctx, x.root, "the root element must be <case> (a DualSPHysics GenCase XML)");
@@ -246,10 +256,13 @@ CaseXml read_case_xml(const std::string& path, double dp_override, CaseModel& m)
     m.name = fs::path(path).stem().string();
     if (m.name.size() > 4 && m.name.substr(m.name.size() - 4) == "_Def") m.name.resize(m.name.size() - 4);
 
+    at_most_once(x.ctx, x.root, {"casedef", "execution"});
     const Elem* casedef = req_child(x.ctx, x.root, "casedef");
     for_children(x.ctx, x.root, {"casedef", "execution"}, [](const Elem*) {});
+    at_most_once(x.ctx, casedef, {"constantsdef", "mkconfig", "geometry", "floatings", "properties", "motion"});
     // constantsdef and geometry/definition first: drawing needs dp and h.
     const Elem* geometry = req_child(x.ctx, casedef, "geometry");
+    at_most_once(x.ctx, geometry, {"definition", "commands"});
     for_children(x.ctx, casedef, {"constantsdef", "mkconfig", "geometry", "floatings", "properties", "motion"},
                  [&](const Elem* k) {
                      const std::string n = k->Name();
@@ -264,6 +277,7 @@ CaseXml read_case_xml(const std::string& path, double dp_override, CaseModel& m)
     });
     req_child(x.ctx, geometry, "definition");
     const Elem* commands = req_child(x.ctx, geometry, "commands");
+    at_most_once(x.ctx, commands, {"mainlist"});
     for_children(x.ctx, commands, {"mainlist"}, [&](const Elem* k) { x.mainlist = k; });
     if (!x.mainlist) fail(x.ctx, commands, "missing <mainlist> element");
     if (const Elem* ex = child(x.root, "execution")) read_execution(x, ex, m);
@@ -275,7 +289,7 @@ CaseXml read_case_xml(const std::string& path, double dp_override, CaseModel& m)
         std::string one;
         while (std::getline(ss, one, '+')) {
             auto it = x.properties.find(one);
-            if (it == x.properties.end()) fail(x.ctx, where, "unknown property \"" + one + "\"");
+            if (it == x.properties.end()) fail(x.ctx, where, "unknown property \"" + shown(one) + "\"");
             if (it->second.kfric >= 0) out.kfric = it->second.kfric;
             if (it->second.sfric >= 0) out.sfric = it->second.sfric;
             if (it->second.restitution >= 0) out.restitution = it->second.restitution;

@@ -2,7 +2,9 @@
 // wavepaddles/piston_solitary, gauges, chrono.
 #include "case_reader.hpp"
 
+#include <cmath>
 #include <cstdlib>
+#include <map>
 #include <set>
 
 namespace surge::gencase {
@@ -18,9 +20,12 @@ void read_parameters(CaseXml& x, const Elem* e, CaseModel& m) {
                                                     "SvAllSteps", "MinFluidStop", "MdbcFastSingle",
                                                     "DtAllParticles", "DtFixedFile", "FtIgnoreRadius",
                                                     "MdbcThreshold", "MdbcCorrector"};
+    at_most_once(x.ctx, e, {"simulationdomain"});
+    std::map<std::string, int> seen;   // key -> line of its first <parameter>
     for_children(x.ctx, e, {"parameter", "simulationdomain"}, [&](const Elem* k) {
         if (std::string(k->Name()) == "simulationdomain") {
             x.has_simdomain = true;
+            at_most_once(x.ctx, k, {"posmin", "posmax"});
             for_children(x.ctx, k, {"posmin", "posmax"}, [&](const Elem* q) {
                 auto& lim = std::string(q->Name()) == "posmin" ? x.dom_min : x.dom_max;
                 for (int a = 0; a < 3; ++a) {
@@ -38,9 +43,10 @@ void read_parameters(CaseXml& x, const Elem* e, CaseModel& m) {
                         }
                         char* end = nullptr;
                         d.value = off.empty() ? 0 : std::strtod(off.c_str(), &end);
-                        if (!off.empty() && (*end != '\0' || (off[0] != '+' && off[0] != '-')))
-                            fail(x.ctx, q, std::string("cannot read ") + name + "=\"" + s +
-                                               "\" (expected default, default+N, default-N% or a number)");
+                        if (!off.empty() && (*end != '\0' || (off[0] != '+' && off[0] != '-') ||
+                                             !std::isfinite(d.value) || std::abs(d.value) > kMaxMagnitude))
+                            fail(x.ctx, q, "cannot read " + quoted(name, s.c_str()) +
+                                               " (expected default, default+N, default-N% or a number)");
                     } else {
                         d.is_default = false;
                         d.value = attr_double(x.ctx, q, name, 0);
@@ -52,6 +58,9 @@ void read_parameters(CaseXml& x, const Elem* e, CaseModel& m) {
         }
         const std::string key = attr_str(k, "key");
         if (key.empty()) fail(x.ctx, k, "missing attribute key");
+        if (!seen.emplace(key, k->GetLineNum()).second)
+            fail(x.ctx, k, "parameter key \"" + shown(key) + "\" given twice (first at line " +
+                               std::to_string(seen[key]) + ")");
         auto num = [&] { return req_double(x.ctx, k, "value"); };
         auto integer = [&] { return attr_int(x.ctx, k, "value", 0); };
         if (key == "StepAlgorithm") p.step_algorithm = integer();
@@ -79,7 +88,7 @@ void read_parameters(CaseXml& x, const Elem* e, CaseModel& m) {
         else if (key == "PartsOutMax") p.parts_out_max = num();
         else if (key[0] == '_' || key[0] == '#') return;
         else if (no_effect.count(key)) x.warnings.push_back("parameter " + key + " is not used by Surge");
-        else fail(x.ctx, k, "unknown parameter key \"" + key + "\"");
+        else fail(x.ctx, k, "unknown parameter key \"" + shown(key) + "\"");
         auto check = [&](bool ok, const char* what) {
             if (!ok) fail(x.ctx, k, "parameter " + key + " must be " + what);
         };
@@ -92,6 +101,14 @@ void read_parameters(CaseXml& x, const Elem* e, CaseModel& m) {
         if (key == "TimeMax") check(p.time_max > 0, "positive");
         if (key == "TimeOut") check(p.time_out > 0, "positive");
         if (key == "Visco") check(p.visco >= 0, "non-negative");
+        if (key == "VerletSteps") check(p.verlet_steps >= 1, "at least 1");
+        for (const auto& [name, v] : {std::pair<const char*, double>{"ViscoBoundFactor", p.visco_bound_factor},
+                                      {"DensityDTvalue", p.density_dt_value}, {"FtPause", p.ft_pause},
+                                      {"CoefDtMin", p.coef_dt_min}, {"DtIni", p.dt_ini}, {"DtMin", p.dt_min},
+                                      {"DtFixed", p.dt_fixed}, {"RhopOutMin", p.rhop_out_min}})
+            if (key == name) check(v >= 0, "non-negative");
+        if (key == "RhopOutMax") check(p.rhop_out_max > 0, "positive");
+        if (key == "PartsOutMax") check(p.parts_out_max >= 0 && p.parts_out_max <= 1, "in [0, 1] (a fraction of the fluid)");
     });
 }
 
@@ -201,11 +218,13 @@ void read_chrono(CaseXml& x, const Elem* e, CaseModel& m) {
 }  // namespace
 
 void read_execution(CaseXml& x, const Elem* e, CaseModel& m) {
+    at_most_once(x.ctx, e, {"special", "parameters"});
     for_children(x.ctx, e, {"special", "parameters"}, [&](const Elem* k) {
         if (std::string(k->Name()) == "parameters") {
             read_parameters(x, k, m);
             return;
         }
+        at_most_once(x.ctx, k, {"wavepaddles", "gauges", "chrono", "surge"});
         for_children(x.ctx, k, {"wavepaddles", "gauges", "chrono", "surge"}, [&](const Elem* s) {
             const std::string n = s->Name();
             if (n == "wavepaddles")

@@ -11,6 +11,8 @@
 #include "surge/gencase/scale.hpp"
 
 #include "surge/core/errors.hpp"
+#include "surge/core/staging.hpp"
+#include "surge/core/xml_load.hpp"
 
 #include <tinyxml2.h>
 
@@ -314,7 +316,7 @@ public:
                 if (!std::strcmp(ra.name, a->Name())) rule = &ra;
             if (!rule) {
                 if (carries_number(a->Value()))
-                    fail(e, std::string("attribute ") + a->Name() + "=\"" + a->Value() +
+                    fail(e, std::string("attribute ") + shown(a->Name(), 40) + "=\"" + shown(a->Value()) +
                                 "\" carries a number surge scale cannot classify (length, time, ...); "
                                 "it refuses to copy it unscaled");
                 continue;
@@ -385,7 +387,7 @@ private:
         const double f = factor(d);
         if (f == 1 || trim(v) == "auto") return;
         double x = 0;
-        if (!parse_number(v, x)) fail(e, std::string("attribute ") + name + "=\"" + v + "\" is not a number");
+        if (!parse_number(v, x)) fail(e, std::string("attribute ") + name + "=\"" + shown(v) + "\" is not a number");
         e->SetAttribute(name, fmt(x * f).c_str());
         ++report_.values_scaled;
     }
@@ -400,7 +402,7 @@ private:
         if (off.empty() || off.back() == '%') return;
         double x = 0;
         if ((off[0] != '+' && off[0] != '-') || !parse_number(off, x))
-            fail(e, std::string("cannot read ") + name + "=\"" + v +
+            fail(e, std::string("cannot read ") + name + "=\"" + shown(v) +
                         "\" (expected default, default+N, default-N% or a number)");
         x *= s_;
         e->SetAttribute(name, ("default" + std::string(x < 0 ? "-" : "+") + fmt(std::fabs(x))).c_str());
@@ -446,7 +448,7 @@ private:
         for (const tinyxml2::XMLAttribute* a = k->FirstAttribute(); a; a = a->Next())
             if (!is_note_attr(a->Name()) && carries_number(a->Value()))
                 fail(k, std::string("unknown element inside <") + parent->Name() + "> carries a number (" +
-                            a->Name() + "=\"" + a->Value() +
+                            shown(a->Name(), 40) + "=\"" + shown(a->Value()) +
                             "\"); surge scale cannot tell how it scales and refuses to copy it unscaled");
         if (k->GetText() && carries_number(k->GetText()))
             fail(k, std::string("unknown element inside <") + parent->Name() +
@@ -517,25 +519,7 @@ std::string header_comment(double s, const Scaler& sc, const ScaleReport& rep) {
 }
 
 void write_atomically(const std::string& out_path, const std::string& text) {
-    const fs::path out(out_path);
-    const fs::path tmp = out.parent_path() / ("." + out.filename().string() + ".tmp-" + std::to_string(::getpid()));
-    {
-        std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-        f << text;
-        f.flush();
-        if (!f) {
-            std::error_code ec;
-            fs::remove(tmp, ec);
-            throw RunError("cannot write " + out_path + " (is its folder there and writable?)");
-        }
-    }
-    std::error_code ec;
-    fs::rename(tmp, out, ec);
-    if (ec) {
-        std::error_code ec2;
-        fs::remove(tmp, ec2);
-        throw RunError("cannot write " + out_path + ": " + ec.message());
-    }
+    write_text_atomic(out_path, text);   // temporary + fsync + rename (core/staging.hpp)
 }
 }  // namespace
 
@@ -544,8 +528,7 @@ ScaleReport scale_case(const std::string& in_path, double s, const std::string& 
         throw std::invalid_argument("scale: S must be a positive finite number (got " + fmt(s) + ")");
     if (!fs::exists(in_path)) throw InputError(in_path, 0, "", "file not found");
     tinyxml2::XMLDocument doc;
-    if (doc.LoadFile(in_path.c_str()) != tinyxml2::XML_SUCCESS)
-        throw InputError(in_path, doc.ErrorLineNum(), "", std::string("malformed XML: ") + doc.ErrorName());
+    load_xml(doc, in_path);
     XMLElement* root = doc.RootElement();
     if (!root || std::string(root->Name()) != "case")
         throw InputError(in_path, root ? root->GetLineNum() : 0, root ? root->Name() : "",

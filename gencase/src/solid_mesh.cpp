@@ -17,6 +17,10 @@ void read_stl_triangles(const std::string& file, const Transform& t, std::vector
     if (!in) throw RunError(file + ": cannot read STL file");
     std::string data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     auto add = [&](const Vec3& v) {
+        // A NaN or infinite vertex (binary STL floats) would poison CGAL's tree silently.
+        if (!v.allFinite() || v.cwiseAbs().maxCoeff() > 1e15)
+            throw RunError(file + ": vertex " + std::to_string(vertices.size() / 3 + 1) +
+                           " is not a finite coordinate (corrupt STL?)");
         const Vec3 w = t * v;
         vertices.insert(vertices.end(), {w.x(), w.y(), w.z()});
     };

@@ -1,6 +1,8 @@
 #include "xml_read.hpp"
 
 #include <cerrno>
+#include <climits>
+#include <cmath>
 #include <cstdlib>
 #include <cstring>
 
@@ -17,6 +19,10 @@ std::string attr_str(const Elem* e, const char* name, const std::string& def) {
     return v ? std::string(v) : def;
 }
 
+std::string quoted(const char* name, const char* value) {
+    return std::string("attribute ") + name + "=\"" + shown(value) + "\"";
+}
+
 namespace {
 double parse_double(const Ctx& c, const Elem* e, const char* name, const char* text) {
     errno = 0;
@@ -24,7 +30,9 @@ double parse_double(const Ctx& c, const Elem* e, const char* name, const char* t
     const double v = std::strtod(text, &end);
     while (end && *end == ' ') ++end;
     if (end == text || (end && *end != '\0') || errno == ERANGE)
-        fail(c, e, std::string("attribute ") + name + "=\"" + text + "\" is not a number");
+        fail(c, e, quoted(name, text) + " is not a number");
+    if (!std::isfinite(v) || std::abs(v) > kMaxMagnitude)
+        fail(c, e, quoted(name, text) + " is not a finite number of at most 1e15 in size");
     return v;
 }
 }  // namespace
@@ -44,8 +52,8 @@ int attr_int(const Ctx& c, const Elem* e, const char* name, int def) {
     const char* v = e->Attribute(name);
     if (!v) return def;
     const double d = parse_double(c, e, name, v);
-    if (d != static_cast<int>(d))
-        fail(c, e, std::string("attribute ") + name + "=\"" + v + "\" is not an integer");
+    if (d < INT_MIN || d > INT_MAX || d != std::floor(d))
+        fail(c, e, quoted(name, v) + " is not an integer");
     return static_cast<int>(d);
 }
 
@@ -54,7 +62,7 @@ bool attr_bool(const Ctx& c, const Elem* e, const char* name, bool def) {
     if (!v) return def;
     if (!std::strcmp(v, "true") || !std::strcmp(v, "1")) return true;
     if (!std::strcmp(v, "false") || !std::strcmp(v, "0")) return false;
-    fail(c, e, std::string("attribute ") + name + "=\"" + v + "\" is not true/false");
+    fail(c, e, quoted(name, v) + " is not true/false");
 }
 
 Vec3 attr_vec3(const Ctx& c, const Elem* e, const Vec3& def) {
@@ -68,12 +76,35 @@ Vec3 req_vec3(const Ctx& c, const Elem* e) {
 
 double value_of(const Ctx& c, const Elem* e) { return req_double(c, e, "value"); }
 
+double in_range(const Ctx& c, const Elem* e, const char* what, double v, double lo, double hi) {
+    if (!(v >= lo && v <= hi)) {
+        char buf[160];
+        std::snprintf(buf, sizeof buf, "%s must be in [%g, %g] (got %g)", what, lo, hi, v);
+        fail(c, e, buf);
+    }
+    return v;
+}
+
 const Elem* child(const Elem* e, const char* name) { return e->FirstChildElement(name); }
 
 const Elem* req_child(const Ctx& c, const Elem* e, const char* name) {
     const Elem* k = child(e, name);
     if (!k) fail(c, e, std::string("missing <") + name + "> element");
     return k;
+}
+
+void at_most_once(const Ctx& c, const Elem* e, std::initializer_list<const char*> names) {
+    for (const char* n : names) {
+        const Elem* first = nullptr;
+        for (const Elem* k = e->FirstChildElement(n); k; k = k->NextSiblingElement(n)) {
+            if (ignored(k)) continue;
+            if (first)
+                fail(c, k, std::string("a second <") + n + "> inside <" + e->Name() +
+                               "> (the first is at line " + std::to_string(first->GetLineNum()) +
+                               "; only one is allowed)");
+            first = k;
+        }
+    }
 }
 
 void for_children(const Ctx& c, const Elem* e, std::initializer_list<const char*> known,
@@ -85,8 +116,8 @@ void for_children(const Ctx& c, const Elem* e, std::initializer_list<const char*
         if (!ok) {
             std::string list;
             for (const char* n : known) list += (list.empty() ? "" : ", ") + std::string(n);
-            fail(c, k, std::string("unknown element inside <") + e->Name() + "> (expected one of: " +
-                           list + ")");
+            fail(c, k, std::string("unknown element inside <") + shown(e->Name(), 40) +
+                           "> (expected one of: " + list + ")");
         }
         f(k);
     }

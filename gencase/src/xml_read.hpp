@@ -26,6 +26,13 @@ struct Ctx {
 // `_`-prefixed elements are switched off, as in DualSPHysics.
 inline bool ignored(const Elem* e) { return e->Name()[0] == '_'; }
 
+// Every number read from a case XML is finite and at most this in size (a coordinate of
+// 1e308 m, or one that overflows h or the lattice, is a typo, not a case).
+inline constexpr double kMaxMagnitude = 1e15;
+
+// `attribute NAME="VALUE"` for messages, the value cut to 80 characters.
+std::string quoted(const char* name, const char* value);
+
 bool has_attr(const Elem* e, const char* name);
 std::string attr_str(const Elem* e, const char* name, const std::string& def = "");
 double attr_double(const Ctx& c, const Elem* e, const char* name, double def);
@@ -38,9 +45,15 @@ Vec3 req_vec3(const Ctx& c, const Elem* e);
 // <tag value="..."/> as used throughout constantsdef and the special sections.
 double value_of(const Ctx& c, const Elem* e);
 
+// v itself when lo <= v <= hi, else an error on e: "WHAT must be in [lo, hi] (got v)".
+double in_range(const Ctx& c, const Elem* e, const char* what, double v, double lo, double hi);
+
 // First child called name that is not `_`-prefixed (nullptr if none / required version).
 const Elem* child(const Elem* e, const char* name);
 const Elem* req_child(const Ctx& c, const Elem* e, const char* name);
+// An error on the second (non-ignored) child of any of these names: elements that the
+// format allows once (GenCase reads the first and silently ignores the rest).
+void at_most_once(const Ctx& c, const Elem* e, std::initializer_list<const char*> names);
 
 // Calls f for every non-ignored child; a child whose name is not in known is an error
 // naming it ("unknown element"). An empty known list accepts everything.

@@ -131,7 +131,7 @@ TEST(CampaignStudy, MalformedXmlNamesTheLine) {
     } catch (const surge::InputError& e) {
         EXPECT_EQ(e.file(), (t / "study.xml").string());
         EXPECT_GT(e.line(), 0);
-        EXPECT_NE(std::string(e.what()).find("not well-formed XML"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("malformed XML"), std::string::npos) << e.what();
     }
 }
 

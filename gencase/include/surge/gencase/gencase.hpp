@@ -28,8 +28,14 @@ struct GenStats {
     std::vector<std::string> warnings;
 };
 
+// Memory gencase needs per particle, at its peak (particle arrays, the lattice groups,
+// normals, and case.h5 and the preview built in memory before they are written); measured
+// on examples/ (docs/decisions.md) and rounded up.
+inline constexpr double kBytesPerParticle = 250;
+
 // Reads the XML and builds every particle. Throws surge::InputError naming file:line and
-// element for bad input.
+// element for bad input, and for a case that cannot fit in the memory available (checked
+// before the lattice is made and again before the particles are built).
 CaseModel generate_case(const std::string& xml_path, const Options& opt, GenStats* stats = nullptr);
 
 // The machine-readable summary (counts per type and per mk, dp, h, domain, dim, ...).
