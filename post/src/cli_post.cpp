@@ -1,6 +1,10 @@
 #include "surge/post/cli.hpp"
 
+#include "surge/core/case_file.hpp"
+#include "surge/core/case_lock.hpp"
+#include "surge/core/cli_numbers.hpp"
 #include "surge/core/errors.hpp"
+#include "surge/core/staging.hpp"
 #include "surge/post/breaking.hpp"
 #include "surge/post/compare.hpp"
 #include "surge/post/energy.hpp"
@@ -9,6 +13,7 @@
 #include "surge/post/paddle.hpp"
 #include "surge/post/vtk_export.hpp"
 
+#include <cmath>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -36,11 +41,23 @@ std::vector<std::string> split_commas(const std::string& s) {
     return out;
 }
 
-// The output file of a tool, opened for writing (RunError naming it when it cannot be).
-std::ofstream open_output(const std::string& path) {
-    std::ofstream out(path);
-    if (!out) throw RunError(path + ": cannot write");
-    return out;
+// The output file of a tool, written whole or not at all (core/staging.hpp): OutputError
+// naming it when the disk refuses, and no half-written file.
+template <class Write>
+void write_output_file(const std::string& path, Write write) {
+    std::ostringstream out;
+    write(out);
+    write_text_atomic(path, out.str());
+}
+
+// A tool writing into a case folder (its default for vtk, any -o inside it) holds the case's
+// lock meanwhile, as a run does (core/case_lock.hpp); one writing elsewhere needs none.
+std::unique_ptr<CaseLock> lock_if_inside(const std::string& casedir, const std::string& output,
+                                         const char* tool) {
+    if (output.empty() || !std::filesystem::exists(std::filesystem::path(casedir) / kCaseFileName) ||
+        !CaseLock::inside(casedir, output))
+        return nullptr;   // not a case folder (the tool says so), or not writing into it
+    return std::make_unique<CaseLock>(casedir, std::string("surge post ") + tool);
 }
 
 // A tool's table: to standard output when `output` is empty, else to that file, and then a
@@ -51,8 +68,7 @@ void write_table(const std::string& output, const char* tool, const std::string&
         write(std::cout);
         return;
     }
-    std::ofstream out = open_output(output);
-    write(out);
+    write_output_file(output, write);
     std::cerr << "surge post " << tool << ": " << what << " written to " << output << "\n";
 }
 
@@ -64,6 +80,7 @@ void write_series(const Series& s, const std::string& output, const char* tool) 
 
 void run_gauges(const GaugesOptions& o) {
     RunFolder run(o.casedir);
+    const auto lock = lock_if_inside(o.casedir, o.output, "gauges");
     Series s;
     if (!o.points.empty()) {
         auto vars = split_commas(o.vars.empty() ? "vel,press" : o.vars);
@@ -83,9 +100,9 @@ void add_gauges(CLI::App& post) {
         "Free-surface elevation at vertical lines (MeasureTool -elevation: highest point where "
         "the fluid kernel sum reaches 0.5 in 3-D, 0.4 in 2-D), or velocity/pressure probes");
     cmd->add_option("CASEDIR", o->casedir, "Case folder with out/part_NNNN.h5")->required();
-    cmd->add_option("--x", o->xs, "Gauge x position in m (repeat for several gauges)");
-    cmd->add_option("--y", o->y, "Gauge y position in m (3-D cases; default 0)");
-    cmd->add_option("--dz", o->dz, "Vertical sampling step in m (default dp/4)");
+    cmd->add_option("--x", o->xs, "Gauge x position in m (repeat for several gauges)")->check(cli::kFinite);
+    cmd->add_option("--y", o->y, "Gauge y position in m (3-D cases; default 0)")->check(cli::kFinite);
+    cmd->add_option("--dz", o->dz, "Vertical sampling step in m (default dp/4)")->check(cli::kPositive);
     cmd->add_option("-o,--output", o->output, "CSV file to write (default: standard output)");
     cmd->add_option("--vars", o->vars, "With --points: comma list of vel, press, rho");
     cmd->add_option("--points", o->points, "File of probe points, one \"x y z\" per line");
@@ -107,11 +124,14 @@ void add_paddle(CLI::App& post) {
         "Piston wavemaker motion (displacement, velocity) and the theoretical solitary-wave "
         "elevation at chosen x, from case.h5 (like DualSPHysics savemotion)");
     cmd->add_option("CASEDIR", o->casedir, "Case folder made by `surge gencase`")->required();
-    cmd->add_option("--x", o->req.xs, "x in m where to give the theoretical elevation (repeat)");
-    cmd->add_option("--dt", o->req.dt, "Time step of the table in s (default: duration/100)");
-    cmd->add_option("--tmax", o->req.tmax, "Last time in s (default: TimeMax of the case)");
+    cmd->add_option("--x", o->req.xs, "x in m where to give the theoretical elevation (repeat)")->check(cli::kFinite);
+    cmd->add_option("--dt", o->req.dt, "Time step of the table in s (default: duration/100)")->check(cli::kPositive);
+    cmd->add_option("--tmax", o->req.tmax, "Last time in s (default: TimeMax of the case)")->check(cli::kNonNegative);
     cmd->add_option("-o,--output", o->output, "CSV file to write (default: standard output)");
-    cmd->callback([o] { write_series(paddle_series(o->casedir, o->req), o->output, "paddle"); });
+    cmd->callback([o] {
+        const auto lock = lock_if_inside(o->casedir, o->output, "paddle");
+        write_series(paddle_series(o->casedir, o->req), o->output, "paddle");
+    });
 }
 
 void add_floating(CLI::App& post) {
@@ -127,6 +147,7 @@ void add_floating(CLI::App& post) {
     cmd->add_option("CASEDIR", o->casedir, "Case folder run by `surge run`")->required();
     cmd->add_option("-o,--output", o->output, "CSV file to write (default: standard output)");
     cmd->callback([o] {
+        const auto lock = lock_if_inside(o->casedir, o->output, "floating");
         const auto s = summarize_floating(o->casedir);
         write_table(o->output, "floating", std::to_string(s.size()) + " bodies",
                     [&](std::ostream& os) { write_floating_summary(os, s); });
@@ -158,10 +179,8 @@ void add_compare(CLI::App& post) {
         const auto exp = time_series(read_csv_table(o->exp), o->exp_time, o->exp_col);
         const Align align = o->align == "peak" ? Align::Peak : Align::None;
         const auto r = compare_series(sim, exp, align);
-        if (!o->output.empty()) {
-            std::ofstream out = open_output(o->output);
-            write_compare_json(out, sim, exp, align, r);
-        }
+        if (!o->output.empty())
+            write_output_file(o->output, [&](std::ostream& out) { write_compare_json(out, sim, exp, align, r); });
         std::cout << compare_summary(r) << "\n";
     });
 }
@@ -180,6 +199,7 @@ void add_energy(CLI::App& post) {
     cmd->add_option("-o,--output", o->output, "CSV file to write (default: standard output)");
     cmd->callback([o] {
         const RunFolder run(o->casedir);
+        const auto lock = lock_if_inside(o->casedir, o->output, "energy");
         const auto rows = energy_series(run);
         write_table(o->output, "energy", std::to_string(rows.size()) + " times",
                     [&](std::ostream& os) { write_energy_csv(os, rows, run.config().dim); });
@@ -219,7 +239,7 @@ void add_vtk(CLI::App& post) {
             const auto cells = split_commas(o->box);
             std::array<double, 6> b{};
             if (cells.size() != 6)
-                throw InputError("--box", 0, "", "expected 6 numbers xmin,ymin,zmin,xmax,ymax,zmax, got '" + o->box + "'");
+                throw InputError("--box", 0, "", "expected 6 numbers xmin,ymin,zmin,xmax,ymax,zmax, got '" + shown(o->box) + "'");
             for (int k = 0; k < 6; ++k) {
                 std::size_t used = 0;
                 try {
@@ -227,12 +247,14 @@ void add_vtk(CLI::App& post) {
                 } catch (const std::exception&) {
                     used = 0;
                 }
-                if (used != cells[k].size())
-                    throw InputError("--box", 0, "", "'" + cells[k] + "' is not a number");
+                if (used != cells[k].size() || !std::isfinite(b[k]))
+                    throw InputError("--box", 0, "", "'" + shown(cells[k]) + "' is not a finite number");
             }
             req.filter.box = b;
         }
         const RunFolder run(o->casedir);
+        // Writing into the case folder: not while a run (or another export) writes there.
+        const auto lock = lock_if_inside(o->casedir, o->output.empty() ? o->casedir : o->output, "vtk");
         const auto r = export_vtk(run, req);
         std::size_t total = 0;
         for (auto c : r.counts) total += c;
@@ -256,15 +278,14 @@ void add_breaking(CLI::App& post) {
         "height and depth, and the time the front face overhangs as a cross-check");
     cmd->add_option("CASEDIR", o->casedir, "Case folder run by `surge run`")->required();
     cmd->add_option("-o,--output", o->output, "JSON report to write (the summary line always goes to standard output)");
-    cmd->add_option("--x-min", o->req.x_min, "Start of the wave region in m (default: piston face + 2 depths)");
-    cmd->add_option("--x-max", o->req.x_max, "End of the wave region in m (default: end of the domain)");
+    cmd->add_option("--x-min", o->req.x_min, "Start of the wave region in m (default: piston face + 2 depths)")->check(cli::kFinite);
+    cmd->add_option("--x-max", o->req.x_max, "End of the wave region in m (default: end of the domain)")->check(cli::kFinite);
     cmd->callback([o] {
         const RunFolder run(o->casedir);
+        const auto lock = lock_if_inside(o->casedir, o->output, "breaking");
         const auto r = find_breaking(run, o->req);
-        if (!o->output.empty()) {
-            std::ofstream out = open_output(o->output);
-            write_breaking_json(out, r);
-        }
+        if (!o->output.empty())
+            write_output_file(o->output, [&](std::ostream& out) { write_breaking_json(out, r); });
         std::cout << breaking_summary(r) << "\n";
     });
 }

@@ -35,6 +35,19 @@ std::string fmt(double v) {
     std::snprintf(buf, sizeof buf, "%.6g", v);
     return buf;
 }
+
+// A column of `height` sampled every dz: at most kMaxColumnSamples samples (a dz of 1e-9 m
+// would take hours per part file and resolve nothing: the kernel sum is smooth over dp).
+void check_sampling_step(double height, double dz, const char* option) {
+    if (!(dz > 0) || !std::isfinite(dz))
+        throw InputError(option, 0, "", "must be a positive finite number (got " + fmt(dz) + ")");
+    if (height / dz > solver::kMaxColumnSamples)
+        throw InputError(option, 0, "", fmt(dz) + " m samples the " + fmt(height) +
+                                            " m high domain " + fmt(height / dz) +
+                                            " times per gauge and part (at most " +
+                                            fmt(solver::kMaxColumnSamples) + "): use at least " +
+                                            fmt(height / solver::kMaxColumnSamples) + " m");
+}
 }  // namespace
 
 Series elevation_series(const RunFolder& run, const ElevationRequest& req) {
@@ -42,6 +55,7 @@ Series elevation_series(const RunFolder& run, const ElevationRequest& req) {
     if (req.xs.empty()) throw InputError("gauge", 0, "", "no gauge position given (--x)");
     for (double x : req.xs) check_inside(c, x, req.y, 0, false, "gauge x = " + fmt(x));
     const double dz = req.dz > 0 ? req.dz : c.dp / 4;
+    check_sampling_step(c.domain.max.z() - c.domain.min.z(), dz, "--dz");
     Series s;
     for (double x : req.xs)
         s.columns.push_back(c.dim == 2 ? "z_surface@x=" + fmt(x) + " [m]"

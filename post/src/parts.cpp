@@ -25,7 +25,11 @@ RunFolder::RunFolder(const fs::path& casedir) : dir_(casedir) {
         for (const auto& e : fs::directory_iterator(out)) {
             std::smatch m;
             const std::string fn = e.path().filename().string();
-            if (std::regex_match(fn, m, name)) found.emplace_back(std::stoi(m[1]), e.path());
+            // Numbers beyond an int are no names `surge run` writes (part_%04d): a stray
+            // file, left out like any other that is not a part file.
+            long long index = -1;
+            if (std::regex_match(fn, m, name) && m[1].length() <= 9) index = std::stoll(m[1]);
+            if (index >= 0) found.emplace_back(static_cast<int>(index), e.path());
         }
         std::sort(found.begin(), found.end());
         for (auto& f : found) parts_.push_back(f.second);

@@ -9,6 +9,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <fstream>
 #include <map>
@@ -286,4 +288,48 @@ TEST(InRunGauges, GaugeOutsideTheDomainIsAnErrorBeforeTheRun) {
     EXPECT_NE(r.output.find("'dry'"), std::string::npos) << r.output;
     EXPECT_NE(r.output.find("outside the case domain"), std::string::npos) << r.output;
     EXPECT_FALSE(fs::exists(c / "out" / "part_0001.h5"));
+}
+
+// Issue 17, item 6: a stray out/part_99999999999.h5 broke post gauges, vtk and energy
+// with "error: stoi". A number no run writes (more than an int) is not a part file name:
+// the tools go on with the others.
+TEST(PostGauges, AStrayPartFileWithAHugeNumberIsLeftOut) {
+    test::TempDir d;
+    const CaseModel m = still_water();
+    const fs::path c = make_case(d, "still", m);
+    write_part(c, 0, 0.0, m);
+    write_part(c, 1, 0.1, m);
+    const auto before = test::run_surge("post gauges " + q(c) + " --x 0.5");
+    ASSERT_EQ(before.exit_code, 0) << before.output;
+    fs::copy_file(c / "out" / "part_0001.h5", c / "out" / "part_99999999999.h5");
+    const auto after = test::run_surge("post gauges " + q(c) + " --x 0.5");
+    EXPECT_EQ(after.exit_code, 0) << after.output;
+    EXPECT_EQ(after.output, before.output);
+    for (const char* tool : {"energy", "vtk"}) {
+        const auto r = test::run_surge(std::string("post ") + tool + " " + q(c));
+        EXPECT_EQ(r.exit_code, 0) << tool << ": " << r.output;
+        EXPECT_EQ(r.output.find("stoi"), std::string::npos) << tool << ": " << r.output;
+    }
+}
+
+// Issue 17, item 7: --dz 1e-9 never finished; --dz 0, -1 and nan silently became the
+// default. Each is now an error naming --dz, and a step that would sample a column more
+// than a million times is refused at once with the smallest step allowed.
+TEST(PostGauges, DzMustBeAPositiveFiniteStepOfAtMostAMillionSamples) {
+    test::TempDir d;
+    const CaseModel m = still_water();
+    const fs::path c = make_case(d, "still", m);
+    write_part(c, 0, 0.0, m);
+    for (const char* dz : {"0", "-1", "nan", "inf", "1e-9"}) {
+        const auto t0 = std::chrono::steady_clock::now();
+        const auto r = test::run_surge("post gauges " + q(c) + " --x 0.5 --dz " + dz, "ulimit -t 60; ");
+        const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        EXPECT_EQ(r.signal, 0) << dz << ": killed after " << s << " s";
+        EXPECT_NE(r.exit_code, 0) << dz << ": " << r.output;
+        EXPECT_NE(r.output.find("--dz"), std::string::npos) << dz << ": " << r.output;
+        EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << dz << ": " << r.output;
+        EXPECT_LT(s, 20) << dz;
+    }
+    const auto ok = test::run_surge("post gauges " + q(c) + " --x 0.5 --dz 0.001");
+    EXPECT_EQ(ok.exit_code, 0) << ok.output;
 }

@@ -16,10 +16,12 @@
 #include <csignal>
 #include <cstring>
 #include <fstream>
+#include <functional>
 #include <sstream>
 #include <sys/wait.h>
 #include <thread>
 #include <unistd.h>
+#include <vector>
 
 using namespace surge;
 namespace fs = std::filesystem;
@@ -248,4 +250,164 @@ TEST(RunCli, BlowUpNamesStepParticleAndLastGoodPart) {
     // The parts written before it read back whole.
     h5::File f = h5::File::open_read((c / "out" / part(0)).string());
     EXPECT_EQ(f.read<std::uint32_t>("/particles/id").size(), m.particles.size());
+}
+
+namespace {
+// `surge run ARGS...` in the background (stdout to /dev/null); the caller waits for it.
+pid_t start_surge(const std::vector<std::string>& args) {
+    const pid_t pid = fork();
+    if (pid == 0) {
+        const std::string exe = test::surge_exe();
+        std::vector<char*> argv{const_cast<char*>(exe.c_str())};
+        for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+        argv.push_back(nullptr);
+        std::freopen("/dev/null", "w", stdout);
+        execv(exe.c_str(), argv.data());
+        _exit(127);
+    }
+    return pid;
+}
+
+bool wait_for(const fs::path& p) {
+    for (int i = 0; i < 6000 && !fs::exists(p); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    return fs::exists(p);
+}
+}  // namespace
+
+// Issue 17, item 2: a second `surge run` on a case moved out/ aside while the first kept
+// writing into the new one, mixing both runs' parts; both exited 0. Now out/.lock (pid,
+// host) refuses the second (exit 4) and writers into the case folder alike, and a lock
+// left by a dead process is reported and taken over.
+TEST(RunCli, ASecondRunOnTheSameCaseIsRefusedWhileTheFirstRuns) {
+    test::TempDir d;
+    CaseModel m = small_dam_break();
+    m.parameters.time_max = 100;
+    const fs::path c = make_case(d, "c", m);
+    const pid_t first = start_surge({"run", c.string(), "--no-vtk", "--threads", "1"});
+    ASSERT_GT(first, 0);
+    ASSERT_TRUE(wait_for(c / "out" / part(2)));
+    const auto second = test::run_surge("run " + q(c) + " --no-vtk --threads 1 --tmax 0.01");
+    EXPECT_EQ(second.exit_code, 4) << second.output;
+    EXPECT_NE(second.output.find("is in use by surge run (pid " + std::to_string(first) + " on host "),
+              std::string::npos)
+        << second.output;
+    EXPECT_EQ(std::count(second.output.begin(), second.output.end(), '\n'), 1) << second.output;
+    EXPECT_FALSE(fs::exists(c / "out.old-1")) << "the running output was moved aside";
+    const auto restart = test::run_surge("run " + q(c) + " --restart --no-vtk");
+    EXPECT_EQ(restart.exit_code, 4) << restart.output;
+    const auto vtk = test::run_surge("post vtk " + q(c));   // writes into CASEDIR/post/vtk
+    EXPECT_EQ(vtk.exit_code, 4) << vtk.output;
+    const auto vtk_out = test::run_surge("post vtk " + q(c) + " -o " + q(d / "elsewhere"));
+    EXPECT_EQ(vtk_out.exit_code, 0) << "reading the parts written so far is fine: " << vtk_out.output;
+    const auto energy_in = test::run_surge("post energy " + q(c) + " -o " + q(c / "energy.csv"));
+    EXPECT_EQ(energy_in.exit_code, 4) << energy_in.output;
+    const auto energy_out = test::run_surge("post energy " + q(c) + " -o " + q(d / "energy.csv"));
+    EXPECT_EQ(energy_out.exit_code, 0) << energy_out.output;
+    kill(first, SIGINT);
+    int status = 0;
+    waitpid(first, &status, 0);
+    ASSERT_TRUE(WIFEXITED(status));
+    EXPECT_EQ(WEXITSTATUS(status), 128 + SIGINT);
+    EXPECT_FALSE(fs::exists(c / "out" / ".lock")) << "released at the end";
+    // The part files are one run's: steps and times rise with the index.
+    long long step = -1;
+    double t = -1;
+    for (int k = 0; fs::exists(c / "out" / part(k)); ++k) {
+        h5::File f = h5::File::open_read((c / "out" / part(k)).string());
+        EXPECT_GT(f.attr_int("/", "step"), step) << part(k);
+        EXPECT_GT(f.attr_double("/", "time"), t) << part(k);
+        step = f.attr_int("/", "step");
+        t = f.attr_double("/", "time");
+    }
+    // A lock file whose owner is gone (kill -9, a crash) is stale: taken over and said so.
+    test::write_file(c / "out" / ".lock", "pid 999999\nhost gone\ncommand surge run\nsince 2020-01-01T00:00:00Z\n");
+    const auto after = test::run_surge("run " + q(c) + " --no-vtk --tmax 0.005");
+    EXPECT_EQ(after.exit_code, 0) << after.output;
+    EXPECT_NE(after.output.find("stale lock"), std::string::npos) << after.output;
+    EXPECT_NE(after.output.find("pid 999999 on host gone"), std::string::npos) << after.output;
+    EXPECT_FALSE(fs::exists(c / "out" / ".lock"));
+}
+
+// Issue 17, item 10: --threads 100000 segfaulted in GOMP_parallel.
+TEST(RunCli, MoreThreadsThanCoresAreClampedToTheCores) {
+    test::TempDir d;
+    const fs::path c = make_case(d, "c", small_dam_break());
+    const auto r = test::run_surge("run " + q(c) + " --no-vtk --tmax 0.005 --threads 100000");
+    EXPECT_EQ(r.signal, 0) << r.output;
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_NE(r.output.find("--threads 100000 is more than the"), std::string::npos) << r.output;
+    const auto j = nlohmann::json::parse(slurp(c / "out" / "run_summary.json"));
+    EXPECT_GE(j["threads"].get<int>(), 1);
+    EXPECT_LE(j["threads"].get<unsigned>(), std::max(1u, std::thread::hardware_concurrency()));
+    const auto huge = test::run_surge("run " + q(c) + " --threads 1e12");
+    EXPECT_EQ(huge.exit_code, 2) << huge.output;
+}
+
+// Issue 17, item 5 with the real solver: NaN positions or densities aborted in ODE or ran
+// on writing NaN; a particle far out ended "finished" with no particles or bad_alloc.
+// Now each is one line naming case.h5 and the particle, before the first step.
+TEST(RunCli, NonFiniteOrFarParticlesAreReportedBeforeTheFirstStep) {
+    test::TempDir d;
+    const CaseModel good = small_dam_break();
+    std::size_t fluid = 0, wall = 0;
+    while (good.particles.type[fluid] != ParticleType::Fluid) ++fluid;
+    while (good.particles.type[wall] == ParticleType::Fluid) ++wall;
+    struct Fault {
+        const char* name;
+        std::function<void(ParticleArrays&)> apply;
+        const char* what;
+    };
+    const std::vector<Fault> faults = {
+        {"nan_wall_pos", [&](ParticleArrays& p) { p.pos[3 * wall] = std::nan(""); }, "position"},
+        {"nan_fluid_pos", [&](ParticleArrays& p) { p.pos[3 * fluid + 2] = std::nan(""); }, "position"},
+        {"nan_rho", [&](ParticleArrays& p) { p.rho[fluid] = std::nanf(""); }, "density"},
+        {"far_1e6", [&](ParticleArrays& p) { p.pos[3 * fluid] = 1e6; }, "outside the case domain"},
+        {"far_1.3e6", [&](ParticleArrays& p) { p.pos[3 * fluid] = 1.3e6; }, "outside the case domain"},
+    };
+    for (const Fault& f : faults) {
+        CaseModel m = good;
+        f.apply(m.particles);
+        const fs::path c = make_case(d, f.name, m);
+        const auto r = test::run_surge("run " + q(c) + " --no-vtk");
+        EXPECT_EQ(r.signal, 0) << f.name << ": " << r.output;
+        EXPECT_EQ(r.exit_code, 1) << f.name << ": " << r.output;
+        EXPECT_NE(r.output.find((c / "case.h5").string() + ": particle id "), std::string::npos) << f.name << ": " << r.output;
+        EXPECT_NE(r.output.find(f.what), std::string::npos) << f.name << ": " << r.output;
+        EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << f.name << ": " << r.output;
+        EXPECT_FALSE(fs::exists(c / "out" / part(0))) << f.name;
+    }
+    // And a NaN written into the checkpoint's solver state.
+    const fs::path c = make_case(d, "ckpt", good);
+    ASSERT_EQ(test::run_surge("run " + q(c) + " --no-vtk --tmax 0.005").exit_code, 0);
+    {
+        h5::File f = h5::File::open_update((c / "out" / "checkpoint.h5").string());
+        auto rho = f.read<float>("/sim/rho");
+        rho[3] = std::nanf("");
+        f.write("/sim/rho", rho);
+        f.save();
+    }
+    const auto r = test::run_surge("run " + q(c) + " --no-vtk --restart --tmax 0.01");
+    EXPECT_EQ(r.signal, 0) << r.output;
+    EXPECT_EQ(r.exit_code, 1) << r.output;
+    EXPECT_NE(r.output.find("checkpoint.h5: /sim/rho row 3 is not a finite number"), std::string::npos) << r.output;
+}
+
+// Issue 17, item 13 end to end: 9 of 24 case.h5 files with a byte flipped ran as if
+// nothing had happened. Now each is refused at read, in one line naming the file.
+TEST(RunCli, ACaseFileWithAFlippedByteIsRefused) {
+    test::TempDir d;
+    const fs::path c = make_case(d, "c", small_dam_break());
+    const std::string bytes = slurp(c / "case.h5");
+    const std::size_t body = 512;   // the checksum header's padding aside
+    for (int k = 0; k < 24; ++k) {
+        std::string b = bytes;
+        const std::size_t at = body + (bytes.size() - body) * static_cast<std::size_t>(k) / 24 + 7;
+        b[at] = static_cast<char>(b[at] ^ 0x10);
+        test::write_file(c / "case.h5", b);
+        const auto r = test::run_surge("run " + q(c) + " --no-vtk --tmax 0.002");
+        EXPECT_EQ(r.exit_code, 1) << "byte " << at << ": " << r.output;
+        EXPECT_NE(r.output.find((c / "case.h5").string()), std::string::npos) << "byte " << at << ": " << r.output;
+        EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << "byte " << at << ": " << r.output;
+        EXPECT_FALSE(fs::exists(c / "out" / part(0))) << "byte " << at;
+    }
 }
