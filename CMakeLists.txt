@@ -10,6 +10,12 @@ endif()
 
 option(SURGE_NATIVE "Optimise for this machine's processor (-march=native)" ON)
 option(SURGE_BUILD_TESTS "Build the test suite" ON)
+# clang only: instrument everything for libFuzzer (-fsanitize=fuzzer-no-link) and build the
+# surge_libfuzz_* targets of tests/fuzz (docs/running.md#fuzzing).
+option(SURGE_FUZZ "Build the libFuzzer targets (clang)" OFF)
+if(SURGE_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 if(SURGE_NATIVE AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   add_compile_options($<$<CONFIG:Release>:-march=native>)
 endif()
