@@ -29,8 +29,8 @@ struct GenStats {
 };
 
 // Memory gencase needs per particle, at its peak (particle arrays, the lattice groups,
-// normals, and case.h5 and the preview built in memory before they are written); measured
-// on examples/ (docs/decisions.md) and rounded up.
+// normals, and case.h5 and the preview built in memory before they are written): 186 and
+// 204 bytes measured on examples/flume3d*.xml (docs/decisions.md), with a margin.
 inline constexpr double kBytesPerParticle = 250;
 
 // Reads the XML and builds every particle. Throws surge::InputError naming file:line and
