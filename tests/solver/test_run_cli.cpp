@@ -328,11 +328,13 @@ TEST(RunCli, ASecondRunOnTheSameCaseIsRefusedWhileTheFirstRuns) {
     EXPECT_FALSE(fs::exists(c / "out" / ".lock"));
 }
 
-// Issue 17, item 10: --threads 100000 segfaulted in GOMP_parallel.
+// Issue 17, item 10: --threads 100000 segfaulted in GOMP_parallel (the coarse founding
+// flume of the report, 18,844 particles; the 592 of small_dam_break did not crash).
 TEST(RunCli, MoreThreadsThanCoresAreClampedToTheCores) {
     test::TempDir d;
-    const fs::path c = make_case(d, "c", small_dam_break());
-    const auto r = test::run_surge("run " + q(c) + " --no-vtk --tmax 0.005 --threads 100000");
+    const fs::path c = d / "c";
+    ASSERT_EQ(test::run_surge("gencase " + q(test::example("flume2d_coarse.xml")) + " " + q(c) + " --quiet").exit_code, 0);
+    const auto r = test::run_surge("run " + q(c) + " --no-vtk --tmax 0.001 --threads 100000");
     EXPECT_EQ(r.signal, 0) << r.output;
     ASSERT_EQ(r.exit_code, 0) << r.output;
     EXPECT_NE(r.output.find("--threads 100000 is more than the"), std::string::npos) << r.output;
