@@ -10,6 +10,12 @@ endif()
 
 option(SURGE_NATIVE "Optimise for this machine's processor (-march=native)" ON)
 option(SURGE_BUILD_TESTS "Build the test suite" ON)
+# clang only: instrument everything for libFuzzer (-fsanitize=fuzzer-no-link) and build the
+# surge_libfuzz_* targets of tests/fuzz (docs/running.md#fuzzing).
+option(SURGE_FUZZ "Build the libFuzzer targets (clang)" OFF)
+if(SURGE_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 if(SURGE_NATIVE AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   add_compile_options($<$<CONFIG:Release>:-march=native>)
 endif()
@@ -28,6 +34,7 @@ find_package(tinyxml2 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CGAL REQUIRED)
+find_package(ZLIB REQUIRED)   # CRC-32 of the HDF5 files (core/h5.hpp)
 find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)
 
 add_subdirectory(core)
