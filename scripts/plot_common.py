@@ -81,6 +81,20 @@ def read_table(path):
     return Table(path, header, rows)
 
 
+def still_level(values):
+    """A record's level before its wave (as `surge post compare --zero mean-before-peak`):
+    the mean of the samples before the first that rises above v0 + 10 % of (peak - v0),
+    v0 the first sample; at least the first sample."""
+    first, peak = values[0], max(values)
+    rise = first + 0.1 * (peak - first)
+    before = [values[0]]
+    for value in values[1:]:
+        if value > rise:
+            break
+        before.append(value)
+    return sum(before) / len(before)
+
+
 def output_paths(out):
     """-o OUT: exactly OUT if it ends in .png or .pdf, else OUT.png and OUT.pdf."""
     if out.lower().endswith((".png", ".pdf")):

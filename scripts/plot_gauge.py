@@ -3,7 +3,7 @@
 wave, each series shifted in time so that its maximum sits at t = 0 (as the founding study
 compares records in its Fig. 2).
 
-Usage: scripts/plot_gauge.py SIM.csv [--sim-col NAME ...] [--zero first|none]
+Usage: scripts/plot_gauge.py SIM.csv [--sim-col NAME ...] [--zero first|mean-before-peak|none]
            [--exp FILE.csv [--exp-col NAME] [--exp-time-col NAME] [--exp-units s,m]]
            [--theory H,h] [--align peak|none] [--title TEXT] -o OUT
 Documented in docs/plots.md.
@@ -18,7 +18,8 @@ matplotlib.use("Agg")  # files only, no display
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from plot_common import InputError, output_paths, read_table, run_main, save_figure  # noqa: E402
+from plot_common import (InputError, output_paths, read_table, run_main, save_figure,  # noqa: E402
+                         still_level)
 
 PROGRAM = "plot_gauge.py"
 G = 9.81  # m/s², as the solver's examples
@@ -40,9 +41,11 @@ def parse_arguments():
     parser.add_argument("--sim-col", action="append", metavar="NAME",
                         help="column of SIM.csv to plot; repeat for several "
                         "(default: the first column after 'time [s]')")
-    parser.add_argument("--zero", choices=["first", "none"],
+    parser.add_argument("--zero", choices=["first", "mean-before-peak", "none"],
                         help="'first' subtracts each column's first value so that still "
-                        "water reads 0 (default: first for z_surface columns, none otherwise)")
+                        "water reads 0, 'mean-before-peak' its mean before the wave rises by "
+                        "10 %% of its peak (as surge post compare; default: first for "
+                        "z_surface columns, none otherwise)")
     parser.add_argument("--exp", metavar="FILE.csv", help="experimental record, a CSV with a header")
     parser.add_argument("--exp-col", metavar="NAME",
                         help="elevation column of --exp (default: its second column)")
@@ -97,6 +100,8 @@ def simulated_series(args):
         zero = args.zero or ("first" if column.startswith("z_surface") else "none")
         if zero == "first":
             values = values - values[0]
+        elif zero == "mean-before-peak":
+            values = values - still_level(list(values))
         name = column.split(" [")[0] if "@" in column else f"{stem} {column.split(' [')[0]}"
         series.append(Series(f"SPH {name}", time, values))
     return series

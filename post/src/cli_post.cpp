@@ -137,6 +137,7 @@ void add_compare(CLI::App& post) {
     struct Opt {
         std::string sim, exp, sim_time, exp_time, sim_col, exp_col, output;
         std::string align = "peak";
+        std::string zero = "none";
     };
     auto o = std::make_shared<Opt>();
     auto* cmd = post.add_subcommand(
@@ -152,16 +153,25 @@ void add_compare(CLI::App& post) {
     cmd->add_option("--exp-time-col", o->exp_time, "Time column of EXP (default: the first)");
     cmd->add_option("--align", o->align, "peak: shift SIM in time so the maxima coincide (as the founding study); none: compare as recorded")
         ->check(CLI::IsMember({"peak", "none"}));
+    cmd->add_option("--zero", o->zero,
+                    "Baseline subtracted from both records before comparing: first (the first "
+                    "value), mean-before-peak (the mean before the record rises by 10 % of its "
+                    "peak) or none (default). An in-run gauge records the surface level z: zero "
+                    "it to compare with an elevation eta");
     cmd->add_option("-o,--output", o->output, "JSON report to write (the summary line always goes to standard output)");
     cmd->callback([o] {
-        const auto sim = time_series(read_csv_table(o->sim), o->sim_time, o->sim_col);
-        const auto exp = time_series(read_csv_table(o->exp), o->exp_time, o->exp_col);
+        const Zero zero = parse_zero(o->zero);
+        auto sim = time_series(read_csv_table(o->sim), o->sim_time, o->sim_col);
+        auto exp = time_series(read_csv_table(o->exp), o->exp_time, o->exp_col);
+        zero_series(sim, zero);
+        zero_series(exp, zero);
         const Align align = o->align == "peak" ? Align::Peak : Align::None;
         const auto r = compare_series(sim, exp, align);
         if (!o->output.empty()) {
             std::ofstream out = open_output(o->output);
-            write_compare_json(out, sim, exp, align, r);
+            write_compare_json(out, sim, exp, align, zero, r);
         }
+        for (const auto& w : r.warnings) std::cerr << "surge post compare: warning: " << w << "\n";
         std::cout << compare_summary(r) << "\n";
     });
 }

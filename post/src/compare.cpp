@@ -38,6 +38,37 @@ TimeSeries time_series(const CsvTable& table, const std::string& time_col,
     return s;
 }
 
+Zero parse_zero(const std::string& name) {
+    if (name == "none") return Zero::None;
+    if (name == "first") return Zero::First;
+    if (name == "mean-before-peak") return Zero::MeanBeforePeak;
+    throw InputError("--zero", 0, "", "'" + name + "': expected first, mean-before-peak or none");
+}
+
+const char* zero_name(Zero z) {
+    return z == Zero::First ? "first" : z == Zero::MeanBeforePeak ? "mean-before-peak" : "none";
+}
+
+double still_level(const TimeSeries& s) {
+    const double v0 = s.v.front();
+    const double vmax = *std::max_element(s.v.begin(), s.v.end());
+    const double rise = v0 + 0.1 * (vmax - v0);
+    double sum = 0;
+    std::size_t n = 0;
+    for (double v : s.v) {
+        if (n > 0 && v > rise) break;
+        sum += v;
+        ++n;
+    }
+    return sum / static_cast<double>(n);
+}
+
+void zero_series(TimeSeries& s, Zero z) {
+    const double b = z == Zero::First ? s.v.front() : z == Zero::MeanBeforePeak ? still_level(s) : 0.0;
+    for (double& v : s.v) v -= b;
+    s.subtracted += b;
+}
+
 namespace {
 
 std::size_t argmax(const std::vector<double>& v) {
@@ -105,20 +136,38 @@ CompareReport compare_series(const TimeSeries& sim, const TimeSeries& exp, Align
     }
     r.correlation = (saa > 0 && sbb > 0) ? sab / std::sqrt(saa * sbb)
                                          : std::numeric_limits<double>::quiet_NaN();
+    r.sim_level = still_level(sim);
+    r.exp_level = still_level(exp);
+    const double gap = std::fabs(r.sim_level - r.exp_level);
+    if (gap > kBaselineWarnFraction * std::fabs(r.exp_peak)) {
+        char buf[512];
+        std::snprintf(buf, sizeof buf,
+                      "the records' still levels differ by %.4g, %.0f %% of the experimental peak "
+                      "%.4g (%s: %.6g, %s: %.6g): the peak error is mostly this offset; an in-run "
+                      "gauge records the surface level z, an experiment usually the elevation eta "
+                      "(use --zero first or --zero mean-before-peak)",
+                      gap, 100 * gap / std::fabs(r.exp_peak), r.exp_peak, sim.file.c_str(),
+                      r.sim_level, exp.file.c_str(), r.exp_level);
+        r.warnings.push_back(buf);
+    }
     return r;
 }
 
 void write_compare_json(std::ostream& os, const TimeSeries& sim, const TimeSeries& exp,
-                        Align align, const CompareReport& r) {
+                        Align align, Zero zero, const CompareReport& r) {
     auto num = [](double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); };
     nlohmann::json j;
     j["sim"] = {{"file", sim.file}, {"time_column", sim.time_column},
                 {"value_column", sim.value_column}, {"samples", sim.t.size()},
-                {"peak", r.sim_peak}, {"peak_time", r.sim_peak_time}};
+                {"peak", r.sim_peak}, {"peak_time", r.sim_peak_time},
+                {"subtracted", sim.subtracted}, {"still_level", r.sim_level}};
     j["exp"] = {{"file", exp.file}, {"time_column", exp.time_column},
                 {"value_column", exp.value_column}, {"samples", exp.t.size()},
-                {"peak", r.exp_peak}, {"peak_time", r.exp_peak_time}};
+                {"peak", r.exp_peak}, {"peak_time", r.exp_peak_time},
+                {"subtracted", exp.subtracted}, {"still_level", r.exp_level}};
     j["align"] = align == Align::Peak ? "peak" : "none";
+    j["zero"] = zero_name(zero);
+    j["warnings"] = r.warnings;
     j["time_shift"] = r.time_shift;
     j["peak_error"] = r.peak_error;
     j["peak_error_percent"] = r.peak_error_pct;

@@ -123,3 +123,87 @@ TEST(PostCompare, MismatchedOrEmptyFilesGiveClearErrors) {
         EXPECT_NE(r.output.find(c.expect), std::string::npos) << c.sim << ": " << r.output;
     }
 }
+
+// --zero and the baseline warning, on records whose still levels are known exactly: a box
+// pulse of height A from t = 0.5 to 0.6 s on a still level, sampled every dt. The
+// simulated one sits on z = 0.05 m (an in-run gauge's surface level) with a ±1 mm
+// alternating ripple before the pulse (an even number of samples, so its mean is exactly
+// 0.05); the experimental one on 0 (an elevation eta).
+namespace {
+void write_box_pulse(const fs::path& p, double level, double ripple) {
+    std::ofstream o(p);
+    o << "time [s],value [m]\n";
+    o.precision(17);
+    for (int i = 0; i <= 150; ++i) {
+        const double t = i * dt;
+        const bool pulse = i >= 50 && i < 60;
+        const double noise = (i < 50) ? ((i % 2) ? ripple : -ripple) : 0.0;
+        o << t << "," << level + noise + (pulse ? A : 0.0) << "\n";
+    }
+}
+}  // namespace
+
+TEST(PostCompare, ZeroModesSubtractTheFirstValueOrTheStillLevel) {
+    test::TempDir dir;
+    write_box_pulse(dir / "sim.csv", 0.05, 0.001);
+    write_box_pulse(dir / "exp.csv", 0.0, 0.0);
+    auto sim = post::time_series(post::read_csv_table(dir / "sim.csv"), "", "");
+    auto exp = post::time_series(post::read_csv_table(dir / "exp.csv"), "", "");
+    // The first sample above 0.05 + 0.1 (peak - first) is the pulse's first (i = 50): the
+    // still level is the mean of samples 0..49, exactly 0.05.
+    EXPECT_NEAR(post::still_level(sim), 0.05, 1e-15);
+    EXPECT_EQ(post::still_level(exp), 0.0);
+
+    // As given: the 0.05 m offset is 200 % of the experimental peak: a warning.
+    const auto raw = post::compare_series(sim, exp, post::Align::Peak);
+    EXPECT_NEAR(raw.peak_error_pct, 100 * (0.05 + A - A) / A, 1e-9);
+    ASSERT_EQ(raw.warnings.size(), 1u);
+    EXPECT_NE(raw.warnings[0].find("differ by 0.05, 200 % of the experimental peak 0.025"),
+              std::string::npos) << raw.warnings[0];
+
+    // first: sim loses its first sample, 0.049 (a ripple trough): the peak is 1 mm high.
+    auto first = sim;
+    post::zero_series(first, post::Zero::First);
+    EXPECT_NEAR(first.subtracted, 0.049, 1e-15);
+    const auto f = post::compare_series(first, exp, post::Align::Peak);
+    EXPECT_NEAR(f.peak_error, 0.001, 1e-12);
+    EXPECT_TRUE(f.warnings.empty());   // 1 mm is 4 % of the peak, under 20 %
+
+    // mean-before-peak: exactly the still level, so the pulses coincide.
+    auto mean = sim;
+    post::zero_series(mean, post::Zero::MeanBeforePeak);
+    const auto m = post::compare_series(mean, exp, post::Align::Peak);
+    EXPECT_NEAR(m.peak_error, 0.0, 1e-12);
+    EXPECT_NEAR(m.rmse, 0.001 * std::sqrt(50.0 / 151.0), 1e-12);   // the ripple alone
+    EXPECT_TRUE(m.warnings.empty());
+
+    EXPECT_EQ(post::parse_zero("mean-before-peak"), post::Zero::MeanBeforePeak);
+    EXPECT_THROW(post::parse_zero("last"), InputError);
+}
+
+TEST(PostCompare, CliZeroOptionWarnsAndRefusesUnknownModes) {
+    test::TempDir dir;
+    write_box_pulse(dir / "sim.csv", 0.05, 0.0);
+    write_box_pulse(dir / "exp.csv", 0.0, 0.0);
+    const std::string files = "'" + (dir / "sim.csv").string() + "' '" + (dir / "exp.csv").string() + "'";
+    auto r = test::run_surge("post compare " + files);
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_NE(r.output.find("surge post compare: warning: the records' still levels differ by 0.05"),
+              std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("+200.00 %"), std::string::npos) << r.output;
+
+    r = test::run_surge("post compare " + files + " --zero first -o '" + (dir / "r.json").string() + "'");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_EQ(r.output.find("warning"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("+0.00 %"), std::string::npos) << r.output;
+    std::ifstream in(dir / "r.json");
+    std::stringstream ss;
+    ss << in.rdbuf();
+    EXPECT_NE(ss.str().find("\"zero\": \"first\""), std::string::npos) << ss.str();
+    EXPECT_NE(ss.str().find("\"subtracted\": 0.05"), std::string::npos) << ss.str();
+
+    r = test::run_surge("post compare " + files + " --zero last");
+    EXPECT_NE(r.exit_code, 0);
+    EXPECT_NE(r.output.find("--zero: 'last': expected first, mean-before-peak or none"),
+              std::string::npos) << r.output;
+}

@@ -111,7 +111,7 @@ function(add_help_test name command)
   add_test(NAME scripts.${name}.help COMMAND ${check} ${wanted} -- ${command} --help)
 endfunction()
 add_help_test(plot_gauge "${SURGE_SCRIPTS_PYTHON};${scripts}/plot_gauge.py"
-  "--sim-col NAME" "--zero {first,none}" "--exp FILE.csv" "--exp-col NAME"
+  "--sim-col NAME" "--zero {first,mean-before-peak,none}" "--exp FILE.csv" "--exp-col NAME"
   "--exp-time-col NAME" "--exp-units TIME,LENGTH" "--theory H,h" "--align {peak,none}"
   "--title TITLE" "-o OUT, --output OUT")
 add_help_test(plot_displacement "${SURGE_SCRIPTS_PYTHON};${scripts}/plot_displacement.py"
