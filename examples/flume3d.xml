@@ -120,7 +120,7 @@
             </gauges>
             <chrono>
                 <distancedp value="0.5" />
-                <bodyfloating id="boulder" mkbound="20" />
+                <bodyfloating id="B111" mkbound="20" />
                 <bodyfixed id="beach" mkbound="1" />
             </chrono>
         </special>

@@ -1,4 +1,5 @@
-"""Shared pieces of the plotting scripts (plot_gauge.py, plot_displacement.py).
+"""Shared pieces of the plotting scripts (plot_gauge.py, plot_displacement.py,
+plot_floating.py).
 
 Reading CSV files with a header, with one clear error line per bad input (file, line,
 column, what was expected), and writing a figure as PNG and PDF. Debian's python3 with
@@ -24,6 +25,15 @@ class Table:
         self.path = path
         self.header = header
         self.rows = rows  # list of (line_number, [cells])
+
+    def find(self, name):
+        """The column called name, with or without its unit: 'cx' finds 'cx [m]' (and the
+        older style 'cx[m]')."""
+        for column in self.header:
+            if column == name or column.split("[")[0].rstrip() == name:
+                return column
+        raise InputError(f"{self.path}: no column '{name}'; available: "
+                         + ", ".join(f"'{c}'" for c in self.header))
 
     def require(self, column):
         if column not in self.header:

@@ -151,15 +151,15 @@ void floating_row(const fs::path& p, double& dx, std::string& mode) {
     const auto names = split(header), cells = split(line);
     int idx = -1, imode = -1;
     for (std::size_t k = 0; k < names.size(); ++k) {
-        if (names[k] == "dx[m]") idx = static_cast<int>(k);
+        if (names[k] == "dx [m]") idx = static_cast<int>(k);
         if (names[k] == "mode") imode = static_cast<int>(k);
     }
     if (idx < 0 || imode < 0 || cells.size() != names.size())
-        throw RunError(p.string() + ": expected columns dx[m] and mode in every row");
+        throw RunError(p.string() + ": expected columns 'dx [m]' and mode in every row");
     try {
         dx = std::stod(cells[idx]);
     } catch (const std::exception&) {
-        throw RunError(p.string() + ": dx[m] \"" + cells[idx] + "\" is not a number");
+        throw RunError(p.string() + ": dx [m] \"" + cells[idx] + "\" is not a number");
     }
     mode = cells[imode];
 }

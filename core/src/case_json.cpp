@@ -41,7 +41,7 @@ NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(MotionGroup, ref, mkbounds, segm
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(PistonSolitary::Wave, startcoef, waveheight)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(PistonSolitary, mkbound, theory, start, depth,
                                                 waveheight, durationcoef, pistondir, extra_waves)
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(FloatingBody, mkbound, mass, rhopbody, center,
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(FloatingBody, mkbound, name, mass, rhopbody, center,
                                                 inertia, translation_dof, rotation_dof, linvelini,
                                                 angvelini, kfric, sfric, restitution, shape,
                                                 box_size, box_center, box_rotation, mesh_file,

@@ -42,6 +42,7 @@ struct CaseXml {
     std::map<std::string, Material> properties;
     std::map<int, std::string> links;  // mkbound -> property name ("A+B" joined)
     std::map<int, Material> chrono_materials;  // Kfric... given on chrono bodies
+    std::map<int, std::string> chrono_names;   // bodyfloating@id by mkbound
     bool has_simdomain = false;
     std::array<DomainLimit, 3> dom_min, dom_max;
     std::vector<std::string> warnings;

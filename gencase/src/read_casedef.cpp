@@ -319,7 +319,10 @@ CaseXml read_case_xml(const std::string& path, double dp_override, CaseModel& m)
         if (!done) m.contact.materials.push_back({mk, mat.kfric, mat.sfric, mat.restitution});
     }
     m.floatings.clear();
-    for (const auto& f : x.floatings) m.floatings.push_back(f.body);
+    for (auto& f : x.floatings) {
+        if (x.chrono_names.count(f.body.mkbound)) f.body.name = x.chrono_names[f.body.mkbound];
+        m.floatings.push_back(f.body);
+    }
     return x;
 }
 

@@ -195,6 +195,7 @@ void read_chrono(CaseXml& x, const Elem* e, CaseModel& m) {
                          if (!has_attr(k, "mkbound")) fail(x.ctx, k, "missing attribute mkbound");
                          const int mk = attr_int(x.ctx, k, "mkbound", 0);
                          if (mat.kfric >= 0 || mat.sfric >= 0 || mat.restitution >= 0) x.chrono_materials[mk] = mat;
+                         if (n == "bodyfloating" && has_attr(k, "id")) x.chrono_names[mk] = attr_str(k, "id");
                      }
                  });
 }

@@ -117,19 +117,28 @@ void add_paddle(CLI::App& post) {
 void add_floating(CLI::App& post) {
     struct Opt {
         std::string casedir, output;
+        double moving_speed = kStillMovingSpeed;
     };
     auto o = std::make_shared<Opt>();
     auto* cmd = post.add_subcommand(
         "floating",
-        "Motion of each floating body from out/floating.csv: initial and final centre, "
-        "displacement, maximum speed and rotation, transport mode (none, sliding, "
-        "rolling/overturned)");
+        "Motion of each floating body from out/floating.csv, named by its mkbound and its "
+        "chrono bodyfloating id: initial and final centre, displacement, maximum speed and "
+        "rotation, transport mode (none, sliding, rolling/overturned), and whether it still "
+        "moves at the last output");
     cmd->add_option("CASEDIR", o->casedir, "Case folder run by `surge run`")->required();
     cmd->add_option("-o,--output", o->output, "CSV file to write (default: standard output)");
+    cmd->add_option("--moving-speed", o->moving_speed,
+                    "A body faster than this at the last output (m/s; default 0.001, the slip "
+                    "speed of static friction) is flagged as still moving");
     cmd->callback([o] {
-        const auto s = summarize_floating(o->casedir);
+        if (!(o->moving_speed >= 0))
+            throw InputError("--moving-speed", 0, "", "expected a speed >= 0 in m/s");
+        const auto s = summarize_floating(o->casedir, 0, o->moving_speed);
         write_table(o->output, "floating", std::to_string(s.size()) + " bodies",
                     [&](std::ostream& os) { write_floating_summary(os, s); });
+        for (const auto& w : still_moving_warnings(s, o->moving_speed))
+            std::cerr << "surge post floating: warning: " << w << "\n";
     });
 }
 

@@ -32,10 +32,12 @@ std::vector<std::string> split(const std::string& line) {
     return cells;
 }
 
+// "time [s]" -> "time"; also "time[s]", the style of floating.csv before the headers
+// were made one style, so that older runs stay readable.
 std::string without_unit(const std::string& name) {
-    const auto k = name.rfind(" [");
-    if (k != std::string::npos && !name.empty() && name.back() == ']') return name.substr(0, k);
-    return name;
+    const auto k = name.rfind('[');
+    if (k == std::string::npos || k == 0 || name.back() != ']') return name;
+    return name.substr(0, name[k - 1] == ' ' ? k - 1 : k);
 }
 
 }  // namespace

@@ -33,10 +33,10 @@ struct BodyState {
 std::map<int, std::vector<std::pair<double, BodyState>>> read_bodies(const fs::path& csv) {
     const CsvTable t = read_csv_table(csv);
     const auto col = [&](const char* n) { return t.column(n); };
-    const std::size_t it = col("time[s]"), imk = col("mk"), im = col("mass[kg]");
-    const std::size_t ic[3] = {col("cx[m]"), col("cy[m]"), col("cz[m]")};
-    const std::size_t iv[3] = {col("vx[m/s]"), col("vy[m/s]"), col("vz[m/s]")};
-    const std::size_t iw[3] = {col("wx[rad/s]"), col("wy[rad/s]"), col("wz[rad/s]")};
+    const std::size_t it = col("time"), imk = col("mk"), im = col("mass");
+    const std::size_t ic[3] = {col("cx"), col("cy"), col("cz")};
+    const std::size_t iv[3] = {col("vx"), col("vy"), col("vz")};
+    const std::size_t iw[3] = {col("wx"), col("wy"), col("wz")};
     const std::size_t iq[4] = {col("qw"), col("qx"), col("qy"), col("qz")};
     std::map<int, std::vector<std::pair<double, BodyState>>> out;
     for (std::size_t r = 0; r < t.rows.size(); ++r) {

@@ -3,15 +3,13 @@
 
 #include "surge/core/case_file.hpp"
 #include "surge/core/errors.hpp"
+#include "surge/post/csv_table.hpp"
 
 #include <Eigen/Geometry>
 
 #include <cmath>
 #include <cstdio>
-#include <fstream>
-#include <map>
 #include <ostream>
-#include <sstream>
 
 namespace surge::post {
 
@@ -21,25 +19,15 @@ std::string transport_mode(double distance, double max_rotation_deg, double dp) 
     return "sliding";
 }
 
-std::vector<FloatingSummary> summarize_floating_csv(const std::filesystem::path& csv, double dp) {
-    std::ifstream in(csv);
-    if (!in) throw RunError(csv.string() + ": cannot read (run the case first: `surge run CASEDIR`)");
-    std::string line;
-    if (!std::getline(in, line)) throw RunError(csv.string() + ": empty file");
-    std::map<std::string, int> col;
-    {
-        std::stringstream ss(line);
-        std::string name;
-        for (int k = 0; std::getline(ss, name, ','); ++k) col[name.substr(0, name.find('['))] = k;
-    }
-    const char* need[] = {"time", "mk", "cx", "cy", "cz", "vx", "vy", "vz", "qw", "qx", "qy", "qz"};
-    int idx[12];
-    for (int k = 0; k < 12; ++k) {
-        auto it = col.find(need[k]);
-        if (it == col.end())
-            throw RunError(csv.string() + ":1: header has no column '" + need[k] + "'");
-        idx[k] = it->second;
-    }
+std::vector<FloatingSummary> summarize_floating_csv(const std::filesystem::path& csv, double dp,
+                                                    double moving_speed,
+                                                    const std::map<int, std::string>& names) {
+    if (!std::filesystem::exists(csv))
+        throw RunError(csv.string() + ": cannot read (run the case first: `surge run CASEDIR`)");
+    const CsvTable t = read_csv_table(csv);
+    const char* need[] = {"time", "mk", "mkbound", "cx", "cy", "cz", "vx", "vy", "vz", "qw", "qx", "qy", "qz"};
+    std::size_t idx[13];
+    for (int k = 0; k < 13; ++k) idx[k] = t.column(need[k]);
     struct Acc {
         FloatingSummary s;
         Eigen::Quaterniond q0;
@@ -47,42 +35,37 @@ std::vector<FloatingSummary> summarize_floating_csv(const std::filesystem::path&
     };
     std::map<int, Acc> bodies;
     std::vector<int> order;
-    int lineno = 1;
-    while (std::getline(in, line)) {
-        ++lineno;
-        if (line.empty()) continue;
-        std::vector<double> v;
-        std::stringstream ss(line);
-        std::string cell;
-        while (std::getline(ss, cell, ',')) {
-            char* end = nullptr;
-            v.push_back(std::strtod(cell.c_str(), &end));
-            if (end == cell.c_str())
-                throw RunError(csv.string() + ":" + std::to_string(lineno) + ": '" + cell + "' is not a number");
+    for (std::size_t r = 0; r < t.rows.size(); ++r) {
+        double v[13];
+        for (int k = 0; k < 13; ++k) {
+            if (!t.rows[r][idx[k]])
+                throw InputError(csv.string(), t.lines[r], "column " + t.header[idx[k]], "empty cell");
+            v[k] = *t.rows[r][idx[k]];
         }
-        if (v.size() < col.size())
-            throw RunError(csv.string() + ":" + std::to_string(lineno) + ": " + std::to_string(v.size()) +
-                           " values, expected " + std::to_string(col.size()));
-        const int mk = int(v[idx[1]]);
+        const int mk = int(v[1]);
         if (!bodies.count(mk)) order.push_back(mk);
         Acc& a = bodies[mk];
-        const Eigen::Quaterniond q(v[idx[8]], v[idx[9]], v[idx[10]], v[idx[11]]);
-        const double c[3] = {v[idx[2]], v[idx[3]], v[idx[4]]};
+        const Eigen::Quaterniond q(v[9], v[10], v[11], v[12]);
         if (!a.started) {
             a.started = true;
             a.s.mk = mk;
-            a.s.t0 = v[idx[0]];
-            for (int k = 0; k < 3; ++k) a.s.c0[k] = c[k];
+            a.s.mkbound = int(v[2]);
+            a.s.t0 = v[0];
+            for (int k = 0; k < 3; ++k) a.s.c0[k] = v[3 + k];
             a.q0 = q.normalized();
         }
-        a.s.t1 = v[idx[0]];
-        for (int k = 0; k < 3; ++k) a.s.c1[k] = c[k];
-        const double speed = std::sqrt(v[idx[5]] * v[idx[5]] + v[idx[6]] * v[idx[6]] + v[idx[7]] * v[idx[7]]);
+        a.s.t1 = v[0];
+        for (int k = 0; k < 3; ++k) a.s.c1[k] = v[3 + k];
+        const double speed = std::sqrt(v[6] * v[6] + v[7] * v[7] + v[8] * v[8]);
         a.s.max_speed = std::max(a.s.max_speed, speed);
+        a.s.final_speed = speed;
         const Eigen::Quaterniond dq = a.q0.conjugate() * q.normalized();
         const double ang = 2 * std::acos(std::min(1.0, std::fabs(dq.w()))) * 180 / 3.14159265358979323846;
         a.s.max_rotation_deg = std::max(a.s.max_rotation_deg, ang);
     }
+    if (order.empty())
+        throw RunError(csv.string() + ": no body rows (expected one row per floating body and "
+                       "output; the run wrote none)");
     std::vector<FloatingSummary> out;
     for (int mk : order) {
         FloatingSummary s = bodies[mk].s;
@@ -91,29 +74,60 @@ std::vector<FloatingSummary> summarize_floating_csv(const std::filesystem::path&
         for (int k = 0; k < 3; ++k) d2 += (s.c1[k] - s.c0[k]) * (s.c1[k] - s.c0[k]);
         s.distance = std::sqrt(d2);
         s.mode = transport_mode(s.distance, s.max_rotation_deg, dp);
+        s.still_moving = s.final_speed > moving_speed;
+        const auto it = names.find(s.mkbound);
+        if (it != names.end()) s.name = it->second;
         out.push_back(s);
     }
-    if (out.empty()) throw RunError(csv.string() + ": no rows (no floating body, or no output yet)");
     return out;
 }
 
-std::vector<FloatingSummary> summarize_floating(const std::filesystem::path& casedir, double dp) {
-    if (!(dp > 0)) dp = read_case_file((casedir / kCaseFileName).string()).dp;
-    return summarize_floating_csv(casedir / "out" / "floating.csv", dp);
+std::vector<FloatingSummary> summarize_floating(const std::filesystem::path& casedir, double dp,
+                                                double moving_speed) {
+    const auto file = casedir / kCaseFileName;
+    const CaseModel model = read_case_file(file.string());
+    if (model.floatings.empty())
+        throw RunError(file.string() + ": the case has no floating bodies (casedef/floatings); "
+                       "nothing to summarise");
+    if (!(dp > 0)) dp = model.dp;
+    std::map<int, std::string> names;
+    for (const auto& f : model.floatings) names[f.mkbound] = f.name;
+    return summarize_floating_csv(casedir / "out" / "floating.csv", dp, moving_speed, names);
+}
+
+std::string body_label(const FloatingSummary& b) {
+    const std::string mk = "mkbound " + std::to_string(b.mkbound);
+    return b.name.empty() ? mk : b.name + " (" + mk + ")";
+}
+
+std::vector<std::string> still_moving_warnings(const std::vector<FloatingSummary>& s,
+                                               double moving_speed) {
+    std::vector<std::string> out;
+    char buf[256];
+    for (const FloatingSummary& b : s) {
+        if (!b.still_moving) continue;
+        std::snprintf(buf, sizeof buf,
+                      "%s still moves at the last output (t = %.6g s): %.3g m/s > %.3g m/s; its "
+                      "displacement is not final (run longer: surge run CASEDIR --restart --tmax T)",
+                      body_label(b).c_str(), b.t1, b.final_speed, moving_speed);
+        out.push_back(buf);
+    }
+    return out;
 }
 
 void write_floating_summary(std::ostream& os, const std::vector<FloatingSummary>& s) {
-    os << "mk,t0[s],t1[s],x0[m],y0[m],z0[m],x1[m],y1[m],z1[m],dx[m],displacement[m],"
-          "max_speed[m/s],max_rotation[deg],mode\n";
+    os << "body,mkbound,mk,t0 [s],t1 [s],x0 [m],y0 [m],z0 [m],x1 [m],y1 [m],z1 [m],dx [m],"
+          "displacement [m],max_speed [m/s],max_rotation [deg],final_speed [m/s],mode,still_moving\n";
     char buf[64];
     for (const FloatingSummary& b : s) {
-        os << b.mk;
+        os << (b.name.empty() ? "mkbound " + std::to_string(b.mkbound) : b.name) << "," << b.mkbound
+           << "," << b.mk;
         for (double v : {b.t0, b.t1, b.c0[0], b.c0[1], b.c0[2], b.c1[0], b.c1[1], b.c1[2], b.dx,
-                         b.distance, b.max_speed, b.max_rotation_deg}) {
+                         b.distance, b.max_speed, b.max_rotation_deg, b.final_speed}) {
             std::snprintf(buf, sizeof buf, ",%.8g", v);
             os << buf;
         }
-        os << "," << b.mode << "\n";
+        os << "," << b.mode << "," << (b.still_moving ? "yes" : "no") << "\n";
     }
 }
 

@@ -9,7 +9,9 @@
 namespace surge::solver {
 namespace fs = std::filesystem;
 
-const char* ExcludedLog::header() { return "time,id,x,y,z,vx,vy,vz,rho,reason\n"; }
+const char* ExcludedLog::header() {
+    return "time [s],id,x [m],y [m],z [m],vx [m/s],vy [m/s],vz [m/s],rho [kg/m^3],reason\n";
+}
 
 ExcludedLog::ExcludedLog(const fs::path& path, long long keep_bytes) : path_(path) {
     if (keep_bytes >= 0) {

@@ -10,11 +10,19 @@
 
 namespace surge::solver {
 
-const char* const kFloatingCsvHeader =
-    "time[s],mk,mkbound,mass[kg],cx[m],cy[m],cz[m],vx[m/s],vy[m/s],vz[m/s],"
-    "wx[rad/s],wy[rad/s],wz[rad/s],roll[deg],pitch[deg],yaw[deg],qw,qx,qy,qz,"
-    "fluid_fx[N],fluid_fy[N],fluid_fz[N],fluid_tx[N*m],fluid_ty[N*m],fluid_tz[N*m],"
-    "contact_fx[N],contact_fy[N],contact_fz[N],contact_tx[N*m],contact_ty[N*m],contact_tz[N*m]";
+std::string floating_csv_header(int dim) {
+    // 2-D: the SPH sums are per metre of width, and so are mass, forces and torques.
+    const std::string w = dim == 2 ? "/m" : "";
+    const std::string kg = "[kg" + w + "]", n = "[N" + w + "]", nm = "[N*m" + w + "]";
+    std::string h = "time [s],mk,mkbound,mass " + kg +
+                    ",cx [m],cy [m],cz [m],vx [m/s],vy [m/s],vz [m/s],"
+                    "wx [rad/s],wy [rad/s],wz [rad/s],roll [deg],pitch [deg],yaw [deg],qw,qx,qy,qz";
+    for (const char* f : {"fluid", "contact"}) {
+        for (const char* a : {"x", "y", "z"}) h += std::string(",") + f + "_f" + a + " " + n;
+        for (const char* a : {"x", "y", "z"}) h += std::string(",") + f + "_t" + a + " " + nm;
+    }
+    return h;
+}
 
 Vec3 roll_pitch_yaw_deg(const Eigen::Quaterniond& q) {
     const Eigen::Matrix3d R = q.normalized().toRotationMatrix();
@@ -25,7 +33,8 @@ Vec3 roll_pitch_yaw_deg(const Eigen::Quaterniond& q) {
     return {roll * deg, pitch * deg, yaw * deg};
 }
 
-FloatingLog::FloatingLog(const std::filesystem::path& file, const double* keep_until) : file_(file) {
+FloatingLog::FloatingLog(const std::filesystem::path& file, const double* keep_until, int dim)
+    : file_(file) {
     std::string kept;
     if (keep_until) {
         std::ifstream in(file);
@@ -39,7 +48,7 @@ FloatingLog::FloatingLog(const std::filesystem::path& file, const double* keep_u
     }
     out_.open(file, std::ios::trunc);
     if (!out_) throw RunError(file.string() + ": cannot write");
-    out_ << kFloatingCsvHeader << "\n" << kept;
+    out_ << floating_csv_header(dim) << "\n" << kept;
     out_.flush();
 }
 

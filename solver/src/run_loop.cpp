@@ -148,7 +148,7 @@ void Session::start_fresh() {
     pvd_ = std::make_unique<PvdSeries>(out_ / "parts.pvd");
     gauges_ = std::make_unique<GaugeRecorder>(model_, out_ / "gauges", tout_, std::nullopt);
     if (!sim_->floating_records().empty())
-        floating_ = std::make_unique<FloatingLog>(out_ / "floating.csv", nullptr);
+        floating_ = std::make_unique<FloatingLog>(out_ / "floating.csv", nullptr, model_.dim);
     loop_.tout = tout_;
     eps_ = 1e-9 * tout_;
     loop_.next_out_k = 0;
@@ -185,7 +185,7 @@ void Session::start_from_checkpoint() {
     gauges_ = std::make_unique<GaugeRecorder>(model_, out_ / "gauges", tout_, sim_->time());
     if (!sim_->floating_records().empty()) {
         const double t = sim_->time();
-        floating_ = std::make_unique<FloatingLog>(out_ / "floating.csv", &t);
+        floating_ = std::make_unique<FloatingLog>(out_ / "floating.csv", &t, model_.dim);
     }
     if (opt_.vtk) pvd_->rewrite();
 }

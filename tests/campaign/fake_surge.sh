@@ -37,8 +37,8 @@ case "$1" in
         xb=$(awk -v s="$s" 'BEGIN { printf "%.10g", 2.0 * s }')
         echo "{\"xb\": $xb, \"tb\": 1.0, \"hb\": 0.03}" > "$5" ;;
       floating)
-        printf 'mk,t0[s],t1[s],x0[m],y0[m],z0[m],x1[m],y1[m],z1[m],dx[m],displacement[m],max_speed[m/s],max_rotation[deg],mode\n' > "$5"
-        printf '30,0,1,2,0,0.03,2.05,0,0.035,0.05,0.0502,0.3,2,sliding\n' >> "$5" ;;
+        printf 'body,mkbound,mk,t0 [s],t1 [s],x0 [m],y0 [m],z0 [m],x1 [m],y1 [m],z1 [m],dx [m],displacement [m],max_speed [m/s],max_rotation [deg],final_speed [m/s],mode,still_moving\n' > "$5"
+        printf 'B111,20,30,0,1,2,0,0.03,2.05,0,0.035,0.05,0.0502,0.3,2,0,sliding,no\n' >> "$5" ;;
       *) echo "fake post: unknown tool $2" >&2; exit 2 ;;
     esac ;;
   *) echo "fake surge: unknown command $1" >&2; exit 2 ;;

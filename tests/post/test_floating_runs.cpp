@@ -41,6 +41,9 @@ TEST(FloatingRuns, BoulderOnSubmergedSlopeHoldsShortRun) {
     const auto s = post::summarize_floating(c);
     ASSERT_EQ(s.size(), 1u);
     EXPECT_EQ(s[0].mode, "none");
+    EXPECT_EQ(s[0].mkbound, 20);
+    EXPECT_EQ(s[0].name, "boulder");   // execution/special/chrono bodyfloating@id
+    EXPECT_FALSE(s[0].still_moving) << s[0].final_speed;
 }
 
 TEST(FloatingRuns, BitIdenticalAcrossThreadsAndRestart) {

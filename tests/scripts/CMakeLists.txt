@@ -102,6 +102,24 @@ set_tests_properties(scripts.render_particles.last scripts.render_particles.miss
   PROPERTIES FIXTURES_REQUIRED scripts_run
   RESOURCE_LOCK xvfb)  # xvfb-run -a can pick the same display when started at once
 
+# plot_floating.py: the body run's box (named "box" in its XML, mkbound 50).
+add_test(NAME scripts.plot_floating.body_run
+         COMMAND ${check} --png ${out}/floating.png --min-bytes 30000 --min-ink 0.045
+                 --stdout-has "box (mkbound 50): dx = " --stdout-has "final speed"
+                 -- ${SURGE_SCRIPTS_PYTHON} ${scripts}/plot_floating.py ${bodyrun}/out/floating.csv
+                 -o ${out}/floating.png)
+add_test(NAME scripts.plot_floating.unknown_body
+         COMMAND ${check} --rc 2 --stderr-has "--body B111: no such body in ${bodyrun}/out/floating.csv; present: box (mkbound 50)"
+                 -- ${SURGE_SCRIPTS_PYTHON} ${scripts}/plot_floating.py ${bodyrun}/out/floating.csv
+                 --body B111 -o ${out}/never)
+set_tests_properties(scripts.plot_floating.body_run scripts.plot_floating.unknown_body
+  PROPERTIES FIXTURES_REQUIRED scripts_body_run)
+# A floating.csv with a header and no body rows.
+file(WRITE ${out}/no_bodies.csv "time [s],mk,mkbound,mass [kg/m],cx [m],cy [m],cz [m],vx [m/s],vy [m/s],vz [m/s],qw,qx,qy,qz\n")
+add_test(NAME scripts.plot_floating.no_bodies
+         COMMAND ${check} --rc 2 --stderr-has "no_bodies.csv: column 'time [s]' has no data rows"
+                 -- ${SURGE_SCRIPTS_PYTHON} ${scripts}/plot_floating.py ${out}/no_bodies.csv -o ${out}/never)
+
 # --help exits 0 and names every option, with its argument as the help lists it.
 function(add_help_test name command)
   set(wanted)
@@ -119,4 +137,6 @@ add_help_test(plot_displacement "${SURGE_SCRIPTS_PYTHON};${scripts}/plot_displac
   "-o OUT, --output OUT")
 add_help_test(render_particles "${scripts}/render_particles.sh"
   "--bodies FILE" "--time T" "--field NAME" "--size WxH" "-o OUT.png, --output OUT.png")
+add_help_test(plot_floating "${SURGE_SCRIPTS_PYTHON};${scripts}/plot_floating.py"
+  "--body MKBOUND|NAME" "--moving-speed V" "--title TITLE" "-o OUT, --output OUT")
 set_tests_properties(scripts.render_particles.help PROPERTIES RESOURCE_LOCK xvfb)

@@ -169,7 +169,7 @@ TEST(RunLoop, SummaryLogAndExcludedCsv) {
     std::istringstream csv(slurp(r.out() / "excluded.csv"));
     std::string line;
     std::getline(csv, line);
-    EXPECT_EQ(line, "time,id,x,y,z,vx,vy,vz,rho,reason");
+    EXPECT_EQ(line, "time [s],id,x [m],y [m],z [m],vx [m/s],vy [m/s],vz [m/s],rho [kg/m^3],reason");
     std::getline(csv, line);
     EXPECT_NE(line.find(",9,"), std::string::npos) << line;
     std::getline(csv, line);

@@ -144,6 +144,7 @@ struct PistonSolitary {
 // casedef/floatings/floating, resolved.
 struct FloatingBody {
     int mkbound = 0;
+    std::string name;                  // execution/special/chrono bodyfloating@id, or empty
     double mass = 0;
     double rhopbody = 0;               // 0 when massbody was given
     Vec3 center{0, 0, 0};

@@ -16,7 +16,8 @@ struct CsvTable {
     std::vector<std::vector<std::optional<double>>> rows;
     std::vector<int> lines;                              // file line of each row (1-based)
 
-    // Index of a column by its exact name, or by the name without a trailing " [unit]".
+    // Index of a column by its exact name, or by the name without a trailing " [unit]"
+    // (or "[unit]").
     // Throws InputError naming the file and listing the columns when absent.
     std::size_t column(const std::string& name) const;
 };

@@ -7,6 +7,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <string>
 #include <vector>
 
 namespace surge::solver {
@@ -34,12 +35,13 @@ Vec3 roll_pitch_yaw_deg(const Eigen::Quaterniond& q);
 //   time, mk, mkbound, mass, cx cy cz (centre), vx vy vz, wx wy wz (rad/s),
 //   roll pitch yaw (deg), qw qx qy qz, fluid_fx.. fluid_tz (SPH force/torque about the
 //   centre), contact_fx.. contact_tz (ODE contacts: bed, walls, other bodies).
-// In 2-D cases forces and masses are per metre of width (the SPH sums are).
+// In 2-D cases forces and masses are per metre of width (the SPH sums are), and the
+// header says so: mass [kg/m], fluid_fx [N/m], fluid_tx [N*m/m].
 class FloatingLog {
 public:
     // Fresh: writes the header. Restart (`keep_until` given): keeps the rows written up to
     // that time (the checkpoint's) and drops later ones, which the rerun writes again.
-    FloatingLog(const std::filesystem::path& file, const double* keep_until);
+    FloatingLog(const std::filesystem::path& file, const double* keep_until, int dim = 3);
     void append(double time, const std::vector<FloatingRecord>& bodies);
 
 private:
@@ -47,6 +49,7 @@ private:
     std::ofstream out_;
 };
 
-extern const char* const kFloatingCsvHeader;
+// The header line (no newline) for a case of dimension dim.
+std::string floating_csv_header(int dim);
 
 }  // namespace surge::solver
