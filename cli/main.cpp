@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
     surge::solver::add_command(app);
     surge::post::add_commands(app);
     surge::campaign::add_command(app);
+    surge::campaign::add_place_command(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

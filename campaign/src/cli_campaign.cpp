@@ -3,8 +3,12 @@
 #include "surge/campaign/case_runner.hpp"
 #include "surge/campaign/cli.hpp"
 #include "surge/campaign/engine.hpp"
+#include "surge/campaign/place.hpp"
 #include "surge/campaign/study.hpp"
+#include "surge/core/errors.hpp"
 
+#include <cstdio>
+#include <iostream>
 #include <memory>
 
 namespace surge::campaign {
@@ -50,6 +54,49 @@ void add_command(CLI::App& app) {
         o.plot = !a->no_plot;
         const int rc = run_campaign(s, o);
         if (rc != 0) throw CLI::RuntimeError(rc);
+    });
+}
+
+void add_place_command(CLI::App& app) {
+    struct Args {
+        std::string in, out, slope;
+        PlaceRequest req;
+        double x = 0, along = 0, y = 0;
+    };
+    auto a = std::make_shared<Args>();
+    auto* cmd = app.add_subcommand(
+        "place",
+        "Move a box-shaped floating body of a case XML onto a slope: its bottom-face centre at "
+        "x = X or a distance S along the slope from its toe, turned with the slope and lifted "
+        "dp/2 along its normal (as surge campaign places boulders; docs/gencase.md)");
+    cmd->add_option("CASE", a->in, "DualSPHysics case XML with the body")->required();
+    cmd->add_option("--mkbound", a->req.mkbound, "the body's mkbound (casedef/floatings)")->required();
+    cmd->add_option("--slope", a->slope,
+                    "TOEX,TOEZ,GRADIENT: the slope's surface z = TOEZ + GRADIENT (x - TOEX), in m "
+                    "(the real surface, dp/2 beyond its particles; founding flume: 1.65,0,0.1)")
+        ->required();
+    auto* ox = cmd->add_option("--x", a->x, "x of the bottom-face centre, m");
+    auto* os = cmd->add_option("--along", a->along, "distance of the bottom-face centre from the toe, measured along the slope, m");
+    ox->excludes(os);
+    auto* oy = cmd->add_option("--y", a->y, "3-D: y of the body's centre, m");
+    cmd->add_option("-o,--output", a->out, "the case XML to write (its folder must exist)")->required();
+    cmd->callback([a, ox, os, oy] {
+        double v[3];
+        char tail = 0;
+        if (std::sscanf(a->slope.c_str(), "%lf,%lf,%lf%c", &v[0], &v[1], &v[2], &tail) != 3)
+            throw InputError("--slope", 0, "", "'" + a->slope + "': expected TOEX,TOEZ,GRADIENT (three numbers)");
+        PlaceRequest r = a->req;
+        r.toex = v[0];
+        r.toez = v[1];
+        r.gradient = v[2];
+        if (ox->count()) r.x = a->x;
+        if (os->count()) r.along = a->along;
+        if (oy->count()) r.y = a->y;
+        const PlaceResult p = place_body_file(a->in, a->out, r);
+        std::printf("surge place: mkbound %d (box %.6g x %.6g m) at x = %.6g m, %.6g m along the slope "
+                    "from its toe: move (%.9g, %.9g, %.9g), rotate %.9g deg about y; written to %s\n",
+                    r.mkbound, p.length, p.height, p.x, p.along, p.pose.move[0], p.pose.move[1],
+                    p.pose.move[2], p.pose.angle_deg, a->out.c_str());
     });
 }
 

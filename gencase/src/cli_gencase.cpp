@@ -17,7 +17,7 @@ void add_command(CLI::App& app) {
     cmd->add_option("OUTDIR", args->outdir, "case folder to create (replaced if it exists)")->required();
     cmd->add_option("--dp", args->opt.dp_override, "particle spacing, overriding definition@dp")
         ->check(CLI::PositiveNumber);
-    cmd->add_flag("--quiet", args->opt.quiet, "print nothing but errors");
+    cmd->add_flag("--quiet", args->opt.quiet, "print nothing but warnings and errors");
     cmd->callback([args] { run_gencase(args->xml, args->outdir, args->opt); });
 }
 }  // namespace surge::gencase

@@ -318,6 +318,37 @@ void cmd_drawfilestl(Env& env, const Elem* e) {
     if (count == 0) fail(env.x.ctx, e, "the STL solid draws no particle (is it inside pointmin..pointmax?)");
 }
 
+// Void water left behind by a fill: regions of the fill box that no wall or solid encloses
+// but that the flood from the seed could not reach (a body or wall cuts them off, as a
+// boulder whose top reaches the fill level does with the water shoreward of it). Every
+// such region is reported, down to one point: none appears in the examples, nor with B111
+// placed at eight positions from x = 1.70 to 2.03 m on the slope (no lattice pocket there).
+void warn_unfilled(Env& env, const Elem* e, const Aabb& box) {
+    std::vector<const Shape*> solids;
+    for (const auto& [mk, list] : env.geo.wall_solids)
+        for (const auto& s : list) solids.push_back(s.get());
+    std::size_t total = 0, regions = 0;
+    const VoidRegion* largest = nullptr;
+    const auto found = unfilled_regions(env.lat, box, solids);
+    for (const VoidRegion& v : found) {
+        total += v.count;
+        ++regions;
+        if (!largest) largest = &v;
+    }
+    if (!largest) return;
+    std::ostringstream os;
+    os.precision(4);
+    os << env.x.ctx.file << ":" << e->GetLineNum() << ": <fillbox>: " << total
+       << " void lattice points inside the fill box (" << regions << (regions == 1 ? " region" : " regions")
+       << ") are cut off from the seed and stay dry; the largest, " << largest->count
+       << " points, spans x " << std::fixed << largest->min.x() << " to " << largest->max.x();
+    if (!env.planar()) os << ", y " << largest->min.y() << " to " << largest->max.y();
+    os << ", z " << largest->min.z() << " to " << largest->max.z()
+       << " m. A body or wall separates it from the seed (a boulder reaching the fill level?): "
+          "if it should be water, lower or move the body, or add a fillbox seeded inside it";
+    env.x.warnings.push_back(os.str());
+}
+
 void cmd_fillbox(Env& env, const Elem* e) {
     require_pen(env, e);
     Vec3 p, size;
@@ -332,6 +363,7 @@ void cmd_fillbox(Env& env, const Elem* e) {
     const DrawResult r = fill_void(env.lat, Aabb{p, p + size}, seed, env.st.pen);
     if (r.count == 0)
         fail(env.x.ctx, e, "empty fill: the seed point is outside the box or the lattice, or not in a void region");
+    if (env.st.pen.kind == Cell::Fluid) warn_unfilled(env, e, Aabb{p, p + size});
 }
 
 void cmd_transform(Env& env, const Elem* e, const std::string& n) {

@@ -161,4 +161,55 @@ DrawResult fill_void(Lattice& lat, const Aabb& box, const Vec3& seed, const Pen&
     return res;
 }
 
+std::vector<VoidRegion> unfilled_regions(const Lattice& lat, const Aabb& box,
+                                         const std::vector<const Shape*>& solids) {
+    std::vector<VoidRegion> out;
+    const IndexBox r = lat.range(lattice_bounds_of(lat, box));
+    if (r.empty()) return out;
+    const auto& n = lat.dims();
+    const double tol = inside_tol(lat);
+    std::vector<std::uint8_t> seen(lat.size(), 0);
+    std::vector<std::size_t> queue;
+    for (long k = r.lo[2]; k <= r.hi[2]; ++k)
+        for (long j = r.lo[1]; j <= r.hi[1]; ++j)
+            for (long i = r.lo[0]; i <= r.hi[0]; ++i) {
+                const std::size_t s = lat.index(i, j, k);
+                if (seen[s] || lat.kind[s] != Cell::Void) continue;
+                // The region of s, as fill_void would flood it.
+                queue.assign(1, s);
+                seen[s] = 1;
+                bool open = false;
+                VoidRegion v;
+                v.min = v.max = lat.position(s);
+                for (std::size_t head = 0; head < queue.size(); ++head) {
+                    const auto c = lat.ijk(queue[head]);
+                    const Vec3 p = lat.position(c[0], c[1], c[2]);
+                    v.min = v.min.cwiseMin(p);
+                    v.max = v.max.cwiseMax(p);
+                    for (int a = 0; a < 3; ++a) {
+                        if (lat.planar() && a == 1) continue;
+                        if (c[a] == 0 || c[a] == n[a] - 1) open = true;
+                        for (int dd = -1; dd <= 1; dd += 2) {
+                            std::array<long, 3> q = c;
+                            q[a] += dd;
+                            if (q[a] < r.lo[a] || q[a] > r.hi[a] || q[a] < 0 || q[a] >= n[a]) continue;
+                            const std::size_t qi = lat.index(q[0], q[1], q[2]);
+                            if (!seen[qi] && lat.kind[qi] == Cell::Void) {
+                                seen[qi] = 1;
+                                queue.push_back(qi);
+                            }
+                        }
+                    }
+                }
+                v.count = queue.size();
+                if (open) continue;
+                const Vec3 first = lat.position(s);
+                bool in_solid = false;
+                for (const Shape* sh : solids) in_solid = in_solid || sh->contains(first, tol);
+                if (!in_solid) out.push_back(v);
+            }
+    std::sort(out.begin(), out.end(), [](const VoidRegion& a, const VoidRegion& b) { return a.count > b.count; });
+    return out;
+}
+
 }  // namespace surge::gencase

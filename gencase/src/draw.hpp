@@ -7,6 +7,7 @@
 #include "lattice.hpp"
 
 #include <string>
+#include <vector>
 
 namespace surge::gencase {
 
@@ -32,5 +33,18 @@ DrawResult draw_shape(Lattice& lat, const Shape& s, const Pen& pen, int face_lay
 // (6-connected, 4-connected in 2-D). Returns the number of points filled; 0 when the seed
 // point is outside the lattice or not void.
 DrawResult fill_void(Lattice& lat, const Aabb& box, const Vec3& seed, const Pen& pen);
+
+// A connected void region of a fill box that the fill did not reach.
+struct VoidRegion {
+    std::size_t count = 0;
+    Vec3 min{0, 0, 0}, max{0, 0, 0};   // bounds of its lattice points
+};
+
+// After a fill over `box`: the void regions (connected as the fill connects) left in the
+// box that are enclosed, i.e. touch no edge of the lattice, and whose first point lies
+// inside none of `solids` (the interior of a solid drawn as faces is void on purpose).
+// Largest first.
+std::vector<VoidRegion> unfilled_regions(const Lattice& lat, const Aabb& box,
+                                         const std::vector<const Shape*>& solids);
 
 }  // namespace surge::gencase

@@ -2,6 +2,7 @@
 #include "surge/gencase/gencase.hpp"
 
 #include "build_particles.hpp"
+#include "case_checks.hpp"
 #include "case_reader.hpp"
 #include "commands.hpp"
 
@@ -32,6 +33,7 @@ CaseModel generate_case(const std::string& xml_path, const Options& opt, GenStat
     Geometry geo;
     run_commands(x, m, h, lat, geo);
     build_particles(x, m, lat, geo, st);
+    warn_bodies_piercing_surface(m, x.warnings);
     st.warnings = x.warnings;
     st.seconds_total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return m;
@@ -173,6 +175,9 @@ void run_gencase(const std::string& xml_path, const std::string& outdir, const O
     if (!opt.quiet) {
         std::cout << case_summary_text(m, st);
         std::cout << "  Case folder: " << outdir << " (case.h5, case_preview.vtu, case_summary.json)\n";
+    } else {
+        // Quiet keeps the warnings: they are about the case, not progress.
+        for (const auto& w : st.warnings) std::cerr << "surge gencase: warning: " << w << "\n";
     }
 }
 
