@@ -1,6 +1,7 @@
 """Renders one snapshot of a particle series (CASEDIR/out/parts.pvd) to a PNG: fluid
 particles coloured by a point array (velocity magnitude by default), boundary particles
-grey, optional body surfaces solid. 2-D cases (zero y extent) are seen in the x-z plane.
+grey, optional body surfaces solid, axes in metres. 2-D cases (zero y extent) are seen in
+the x-z plane. --box or --around-mk zooms on a region or a body.
 
 Run it through scripts/render_particles.sh, which gives it a virtual X display; it needs
 only VTK's Python modules (vtkmodules), so it runs under ParaView's pvbatch or under
@@ -19,6 +20,8 @@ FLUID_TYPE, FLOATING_TYPE = 3, 2  # Type array: 0 fixed, 1 moving, 2 floating, 3
 UNITS = {"Vel": "m/s", "Rhop": "kg/m³", "Press": "Pa"}
 BACKGROUND, BOUNDARY_GREY, BODY_GREY = (1, 1, 1), (0.55, 0.55, 0.55), (0.35, 0.3, 0.25)
 BAR_BAND, CAPTION_BAND = 0.2, 0.08  # image fractions kept for the colour bar and the caption
+AXIS_MARGINS = (80, 15, 50, 12)  # 2-D: pixels left, right, bottom, top for the axes' labels
+LABEL_SPACING = (70, 30)  # 2-D: at most one x label per 70 pixels, one z label per 30
 
 
 class InputError(Exception):
@@ -45,6 +48,15 @@ def parse_arguments():
                         "(default: Vel; surge writes Vel, Rhop, Press, Idp, Type, Mk)")
     parser.add_argument("--size", default="1200x600", metavar="WxH",
                         help="image size in pixels (default: 1200x600)")
+    parser.add_argument("--box", metavar="XMIN,ZMIN,XMAX,ZMAX",
+                        help="show only this region, m: xmin,zmin,xmax,zmax in 2-D, "
+                        "xmin,ymin,zmin,xmax,ymax,zmax in 3-D (default: every particle)")
+    parser.add_argument("--around-mk", type=int, metavar="MK",
+                        help="zoom on the particles of this absolute mk (a floating body: "
+                        "case_summary.json lists the mks), with --margin around them")
+    parser.add_argument("--margin", type=float, metavar="M",
+                        help="with --around-mk: metres shown around the body (default: twice "
+                        "its largest extent)")
     parser.add_argument("-o", "--output", required=True, metavar="OUT.png", help="PNG to write")
     return parser.parse_args()
 
@@ -57,6 +69,83 @@ def parse_size(text):
     if not (16 <= width <= 16384 and 16 <= height <= 16384):
         raise InputError(f"--size '{text}': width and height must be 16 to 16384 pixels")
     return width, height
+
+
+def parse_box(text):
+    """--box: 4 numbers (2-D: xmin,zmin,xmax,zmax) or 6 (3-D); returns (lo, hi) as 3-vectors
+    with None for the axis a 2-D box leaves free (y)."""
+    try:
+        values = [float(v) for v in text.split(",")]
+    except ValueError:
+        raise InputError(f"--box '{text}': expected numbers xmin,zmin,xmax,zmax (2-D) or "
+                         "xmin,ymin,zmin,xmax,ymax,zmax (3-D), in metres") from None
+    if len(values) == 4:
+        lo, hi = [values[0], None, values[1]], [values[2], None, values[3]]
+    elif len(values) == 6:
+        lo, hi = values[:3], values[3:]
+    else:
+        raise InputError(f"--box '{text}': expected 4 numbers (2-D: xmin,zmin,xmax,zmax) or "
+                         f"6 (3-D: xmin,ymin,zmin,xmax,ymax,zmax), got {len(values)}")
+    if not all(math.isfinite(v) for v in values):
+        raise InputError(f"--box '{text}': the numbers must be finite")
+    for axis, (a, b) in enumerate(zip(lo, hi)):
+        if a is not None and not a < b:
+            raise InputError(f"--box '{text}': {'xyz'[axis]}min must be less than {'xyz'[axis]}max")
+    return lo, hi
+
+
+def describe_extent(bounds, two_d):
+    x0, x1, y0, y1, z0, z1 = bounds
+    y = "" if two_d else f", y {y0:.6g} to {y1:.6g}"
+    return f"x {x0:.6g} to {x1:.6g}{y}, z {z0:.6g} to {z1:.6g} m"
+
+
+def view_region(args, data, points):
+    """(lo, hi) of the region to show (3-vectors), or None for everything, from --box or
+    --around-mk; an InputError when the region holds no particle."""
+    import numpy as np
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    bounds = data.GetBounds()
+    two_d = (bounds[3] - bounds[2]) <= 1e-9 * max(bounds[1] - bounds[0], bounds[5] - bounds[4], 1e-12)
+    if args.box and args.around_mk is not None:
+        raise InputError("--box and --around-mk: give one of them")
+    if args.margin is not None and args.around_mk is None:
+        raise InputError("--margin needs --around-mk MK")
+    if args.box:
+        lo, hi = parse_box(args.box)
+        if two_d and lo[1] is not None:
+            raise InputError(f"--box '{args.box}': a 2-D case takes 4 numbers xmin,zmin,xmax,zmax")
+        if not two_d and lo[1] is None:
+            raise InputError(f"--box '{args.box}': a 3-D case takes 6 numbers "
+                             "xmin,ymin,zmin,xmax,ymax,zmax")
+        if two_d:
+            lo[1], hi[1] = bounds[2], bounds[3]
+        inside = np.all((points >= np.array(lo) - 1e-12) & (points <= np.array(hi) + 1e-12), axis=1)
+        if not inside.any():
+            raise InputError(f"--box '{args.box}': outside the particles, which span "
+                             + describe_extent(bounds, two_d))
+        return lo, hi
+    if args.around_mk is None:
+        return None
+    mks = data.GetPointData().GetArray("Mk")
+    if mks is None:
+        raise InputError("--around-mk: the file has no 'Mk' point array")
+    mks = vtk_to_numpy(mks)
+    body = points[mks == args.around_mk]
+    if len(body) == 0:
+        types = data.GetPointData().GetArray("Type")
+        floating = sorted(set(mks[vtk_to_numpy(types) == FLOATING_TYPE])) if types is not None else []
+        present = ", ".join(str(int(m)) for m in floating) or "none"
+        raise InputError(f"--around-mk {args.around_mk}: no particle has that mk (floating "
+                         f"bodies' mks: {present})")
+    lo, hi = body.min(axis=0), body.max(axis=0)
+    margin = args.margin if args.margin is not None else 2 * float(np.max(hi - lo))
+    if not margin >= 0:
+        raise InputError(f"--margin {args.margin:g}: expected a length >= 0 in metres")
+    lo, hi = list(lo - margin), list(hi + margin)
+    if two_d:
+        lo[1], hi[1] = bounds[2], bounds[3]
+    return lo, hi
 
 
 def series_entries(path):
@@ -229,6 +318,17 @@ def particle_actor(cloud, colours, point_size, colour=None):
     return actor
 
 
+def fit_2d(bounds, width, height):
+    """Pixels per metre and focal point that fit a 2-D region into what the axes' margins
+    leave of a width x height viewport."""
+    x0, x1, y0, y1, z0, z1 = bounds
+    left, right, bottom, top = AXIS_MARGINS
+    ppm = min((width - left - right) / max(x1 - x0, 1e-12), (height - bottom - top) / max(z1 - z0, 1e-12))
+    focal = ((x0 + x1) / 2 - 0.5 * (left - right) / ppm, (y0 + y1) / 2,
+             (z0 + z1) / 2 - 0.5 * (bottom - top) / ppm)
+    return ppm, focal
+
+
 def place_camera(renderer, bounds, width, height):
     """2-D (zero y extent): camera on the -y side, x to the right, z up, parallel
     projection fitting the particles. 3-D: an oblique view from -y and above.
@@ -241,17 +341,116 @@ def place_camera(renderer, bounds, width, height):
     camera.SetFocalPoint(*centre)
     camera.SetViewUp(0, 0, 1)
     if two_d:
-        camera.SetPosition(centre[0], centre[1] - 2 * extent, centre[2])
+        # The region fills what the axes' margins leave, its centre shifted accordingly.
+        ppm, focal = fit_2d(bounds, width, height)
+        camera.SetFocalPoint(*focal)
+        camera.SetPosition(focal[0], focal[1] - 2 * extent, focal[2])
         camera.ParallelProjectionOn()
-        half_height = 1.06 * max((z1 - z0) / 2, (x1 - x0) / 2 * height / width)
-        camera.SetParallelScale(half_height)
+        camera.SetParallelScale(height / (2 * ppm))
         renderer.ResetCameraClippingRange()
-        return two_d, height / (2 * half_height)
+        return two_d, ppm
     camera.SetPosition(centre[0] - 0.6 * extent, centre[1] - 1.6 * extent, centre[2] + 0.9 * extent)
     renderer.ResetCamera(*bounds)
     distance = camera.GetDistance()
     view_height = 2 * distance * math.tan(math.radians(camera.GetViewAngle()) / 2)
     return two_d, height / view_height
+
+
+def nice_span(low, high, max_steps=8):
+    """(low', high', labels): [low, high] widened to whole steps of 1, 2, 2.5 or 5 x 10^k,
+    3 to max_steps of them (the fewest that widen it least), so that evenly spaced labels
+    are round numbers."""
+    span = max(high - low, 1e-12)
+    best = None
+    for steps_wanted in range(3, max(3, max_steps) + 1):
+        power = 10 ** math.floor(math.log10(span / steps_wanted))
+        for mantissa in (1, 2, 2.5, 5, 10):
+            step = mantissa * power
+            lo = math.floor(low / step + 1e-9) * step
+            hi = math.ceil(high / step - 1e-9) * step
+            count = round((hi - lo) / step)
+            if 3 <= count <= max(3, max_steps) and (best is None or hi - lo < best[1] - best[0] - 1e-12 * span):
+                best = (lo, hi, count + 1)
+    return best if best else (low, high, 5)
+
+
+def tick_labels(low, high, count):
+    """Round-number labels of count evenly spaced ticks from low to high (a nice_span)."""
+    step = (high - low) / max(count - 1, 1)
+    decimals = max(0, math.ceil(-math.log10(step) - 1e-9))
+    if abs(round(step / 10 ** -decimals) - step / 10 ** -decimals) > 1e-6:
+        decimals += 1  # 0.25, 2.5: one more digit
+    labels = []
+    for i in range(count):
+        text = f"{low + i * step:.{decimals}f}"
+        labels.append("0" if float(text) == 0 else text)
+    return labels
+
+
+def axes_actors(renderer, bounds, two_d, ppm, ticks):
+    """Axes with ticks in metres: in 2-D an x axis under and a z axis left of the shown
+    region (the axis lines and ticks pinned to its corners, round-number labels beside the
+    ticks); in 3-D VTK's cube axes on the outer edges. 2-D: ppm pixels per metre, ticks
+    the number of ticks along x and z."""
+    from vtkmodules.vtkRenderingAnnotation import vtkAxisActor2D, vtkCubeAxesActor
+    from vtkmodules.vtkRenderingCore import vtkTextActor
+    x0, x1, y0, y1, z0, z1 = bounds
+
+    def text(value, at, horizontal, vertical, size=13, angle=0):
+        actor = vtkTextActor()
+        actor.SetInput(value)
+        actor.GetPositionCoordinate().SetCoordinateSystemToWorld()
+        actor.GetPositionCoordinate().SetValue(*at)
+        prop = actor.GetTextProperty()
+        prop.SetFontSize(size)
+        prop.SetColor(0, 0, 0)
+        prop.SetOrientation(angle)
+        getattr(prop, "SetJustificationTo" + horizontal)()
+        getattr(prop, "SetVerticalJustificationTo" + vertical)()
+        return actor
+
+    if two_d:
+        actors = []
+        px = 1.0 / ppm  # one pixel in metres
+        nx, nz = ticks
+        for p1, p2, count in (((x0, y0, z0), (x1, y0, z0), nx), ((x0, y0, z1), (x0, y0, z0), nz)):
+            axis = vtkAxisActor2D()  # the line and its ticks; labels are text actors below
+            axis.GetPositionCoordinate().SetCoordinateSystemToWorld()
+            axis.GetPositionCoordinate().SetValue(*p1)
+            axis.GetPosition2Coordinate().SetCoordinateSystemToWorld()
+            axis.GetPosition2Coordinate().SetValue(*p2)
+            axis.SetNumberOfLabels(count)
+            axis.AdjustLabelsOff()
+            axis.LabelVisibilityOff()
+            axis.TitleVisibilityOff()
+            axis.GetProperty().SetColor(0, 0, 0)
+            actors.append(axis)
+        for i, label in enumerate(tick_labels(x0, x1, nx)):
+            x = x0 + i * (x1 - x0) / (nx - 1)
+            actors.append(text(label, (x, y0, z0 - 8 * px), "Centered", "Top"))
+        for i, label in enumerate(tick_labels(z0, z1, nz)):
+            z = z0 + i * (z1 - z0) / (nz - 1)
+            actors.append(text(label, (x0 - 8 * px, y0, z), "Right", "Centered"))
+        actors.append(text("x [m]", ((x0 + x1) / 2, y0, z0 - 28 * px), "Centered", "Top", 15))
+        actors.append(text("z [m]", (x0 - 62 * px, y0, (z0 + z1) / 2), "Centered", "Bottom", 15, 90))
+        return actors
+    axes = vtkCubeAxesActor()
+    axes.SetBounds(*bounds)
+    axes.SetCamera(renderer.GetActiveCamera())
+    axes.SetXTitle("x [m]")
+    axes.SetYTitle("y [m]")
+    axes.SetZTitle("z [m]")
+    axes.SetXUnits("")
+    axes.SetYUnits("")
+    axes.SetZUnits("")
+    axes.SetFlyModeToOuterEdges()
+    axes.SetScreenSize(12)
+    for i in range(3):
+        for text in (axes.GetTitleTextProperty(i), axes.GetLabelTextProperty(i)):
+            text.SetColor(0, 0, 0)
+    for prop in (axes.GetXAxesLinesProperty(), axes.GetYAxesLinesProperty(), axes.GetZAxesLinesProperty()):
+        prop.SetColor(0, 0, 0)
+    return [axes]
 
 
 def add_labels(window, colours, field, title, time, source, count):
@@ -335,7 +534,31 @@ def render(args, data, time, part_file, width, height):
     values, title = field_values(part_file, data, args.field)
     points = vtk_to_numpy(data.GetPoints().GetData()).astype(np.float64)
     fluid, grey = particle_groups(data, bool(args.bodies))
-    low, high = float(values[fluid].min()), float(values[fluid].max())
+    region = view_region(args, data, points)
+    bounds = data.GetBounds()
+    if region is not None:
+        lo, hi = region
+        bounds = (lo[0], hi[0], lo[1], hi[1], lo[2], hi[2])
+    view_height = height * (1 - BAR_BAND - CAPTION_BAND)
+    two_d = bounds[3] - bounds[2] <= 1e-9 * max(bounds[1] - bounds[0], bounds[5] - bounds[4], 1e-12)
+    ticks = None
+    if two_d:
+        # Whole label steps of x and z (the axes then carry round numbers), at most one label
+        # per LABEL_SPACING pixels of each axis; the particles in that view are drawn.
+        ppm = fit_2d(bounds, width, view_height)[0]
+        x_lo, x_hi, nx = nice_span(bounds[0], bounds[1], int((bounds[1] - bounds[0]) * ppm / LABEL_SPACING[0]))
+        z_lo, z_hi, nz = nice_span(bounds[4], bounds[5], int((bounds[5] - bounds[4]) * ppm / LABEL_SPACING[1]))
+        bounds = (x_lo, x_hi, bounds[2], bounds[3], z_lo, z_hi)
+        ticks = (nx, nz)
+    spacing = particle_spacing(points[fluid])  # of the whole snapshot, before any zoom
+    colour_from = fluid  # the particles whose values span the colour bar
+    if region is not None:
+        lo, hi = np.array(bounds[0::2]), np.array(bounds[1::2])
+        inside = np.all((points >= lo - 1e-12) & (points <= hi + 1e-12), axis=1)
+        if (fluid & inside).any():  # the colours of what is in view (else of the whole snapshot)
+            colour_from = fluid & inside
+        fluid, grey = fluid & inside, grey & inside
+    low, high = float(values[colour_from].min()), float(values[colour_from].max())
     colours = cool_to_warm(low, high if high > low else low + 1e-12)
 
     renderer = vtkRenderer()
@@ -345,21 +568,23 @@ def render(args, data, time, part_file, width, height):
     window.SetOffScreenRendering(1)
     window.SetSize(width, height)
     window.AddRenderer(renderer)
-    two_d, pixels_per_metre = place_camera(renderer, data.GetBounds(), width,
-                                           height * (1 - BAR_BAND - CAPTION_BAND))
+    two_d, pixels_per_metre = place_camera(renderer, bounds, width, view_height)
     # one particle spacing wide, so that particles tile the fluid; capped for sparse data
-    point_size = min(32.0, max(1.0, math.ceil(particle_spacing(points[fluid]) * pixels_per_metre)))
-    renderer.AddActor(particle_actor(point_cloud(points[fluid], values[fluid]), colours, point_size))
+    point_size = min(32.0, max(1.0, math.ceil(spacing * pixels_per_metre)))
+    if fluid.any():
+        renderer.AddActor(particle_actor(point_cloud(points[fluid], values[fluid]), colours, point_size))
     if grey.any():
         renderer.AddActor(particle_actor(point_cloud(points[grey], values[grey]), colours,
                                          point_size, colour=BOUNDARY_GREY))
     for body in args.bodies:
         renderer.AddActor(body_actor(body, time))
-    add_labels(window, colours, args.field, title, time, part_file, len(points))
+    for axis in axes_actors(renderer, bounds, two_d, pixels_per_metre, ticks):
+        renderer.AddActor(axis)
+    add_labels(window, colours, args.field, title, time, part_file, int(fluid.sum() + grey.sum()))
     renderer.ResetCameraClippingRange()
     window.Render()
     write_png(window, args.output)
-    return len(points), int(fluid.sum()), two_d, title, low, high
+    return int(fluid.sum() + grey.sum()), int(fluid.sum()), two_d, title, low, high, bounds
 
 
 def main():
@@ -375,13 +600,15 @@ def main():
     time, part_file = pick_entry(args.series, series_entries(args.series), args.time)
     data = read_dataset(part_file)
 
-    count, coloured, two_d, title, low, high = render(args, data, time, part_file, width, height)
+    count, coloured, two_d, title, low, high, bounds = render(args, data, time, part_file,
+                                                              width, height)
 
     requested = "" if args.time is None else f" (requested {args.time:g} s)"
     when = f"t = {time:.9g} s{requested}" if time is not None else "a single file (no time)"
     unit = f" {UNITS[args.field]}" if args.field in UNITS else ""
     print(f"rendered {when} from {part_file}")
     print(f"points: {count} ({coloured} coloured), {'2-D x-z view' if two_d else '3-D view'}")
+    print(f"view: {describe_extent(bounds, two_d)}")
     print(f"field {title}: {low:.6g} to {high:.6g}{unit}")
     print(f"wrote {args.output} ({width}x{height})")
 

@@ -6,11 +6,11 @@
 # thresholds come from measurements of what an image without data shows:
 # - plots: empty matplotlib axes with labels and grid are 17-22 kB and 0.032 ink; the
 #   scripts' plots with curves are 43-84 kB and 0.06-0.073 ink. Required: 30 kB, 0.045.
-# - render, 600x300: the flume's 1.42 m span fills ~566 px (399 px/m), so the fluid
-#   (1.3 m x 0.05 m) covers ~10,400 px = 5.8 % of the image. Measured: the run's last part
-#   0.131; the same part without its fluid (walls only) 0.072; the caption and colour bar
-#   with three particles 0.058 (about 0.045 of it the labels). Required: 0.09, which a
-#   picture that lost the fluid fails.
+# - render, 600x300: the view is the flume widened to round axis labels, x -0.25 to 1.5 m
+#   over 505 px (289 px/m), so the fluid (1.3 m x 0.05 m) covers ~5,400 px = 3 % of the
+#   image. Measured: the run's last part 0.111; the same part without its fluid (walls only,
+#   `surge post vtk --only-type bound`, with the axes and labels) 0.079. Required: 0.09,
+#   which a picture that lost the fluid fails.
 
 set(SURGE_SCRIPTS_PYTHON /usr/bin/python3 CACHE FILEPATH
     "Python with Debian's python3-matplotlib and python3-numpy, for scripts/plot_*.py")
@@ -102,6 +102,39 @@ set_tests_properties(scripts.render_particles.last scripts.render_particles.miss
   PROPERTIES FIXTURES_REQUIRED scripts_run
   RESOURCE_LOCK xvfb)  # xvfb-run -a can pick the same display when started at once
 
+# Zoom (issue 15): --box shows a region, with axes in metres; a box outside the particles,
+# or with the wrong count of numbers, is exit code 2 with one line saying what was expected.
+# The 0.4 m x 0.1 m box in front of the piston (face at x = 0.1 m) is half water, 0.05 m
+# deep: measured ink 0.244. The walls alone in that region (the same box down to z = -0.01
+# to take the bed's top row, from `surge post vtk --only-type bound`) give 0.089 with the
+# axes and labels, so 0.15 fails a picture that lost the fluid.
+add_test(NAME scripts.render_particles.box
+         COMMAND ${check} --png ${out}/box.png --size 600x300 --min-bytes 5000 --min-ink 0.15
+                 --stdout-has "view: x 0.1 to 0.5, z 0 to 0.1 m"
+                 -- ${scripts}/render_particles.sh ${run}/out/parts.pvd --box 0.1,0,0.5,0.1
+                 --size 600x300 -o ${out}/box.png)
+add_test(NAME scripts.render_particles.box_outside
+         COMMAND ${check} --rc 2 --stderr-has "--box '5,0,6,1': outside the particles, which span x "
+                 -- ${scripts}/render_particles.sh ${run}/out/parts.pvd --box 5,0,6,1 -o ${out}/never.png)
+add_test(NAME scripts.render_particles.box_malformed
+         COMMAND ${check} --rc 2 --stderr-has "--box '1,2,3': expected 4 numbers (2-D: xmin,zmin,xmax,zmax) or 6"
+                 -- ${scripts}/render_particles.sh ${run}/out/parts.pvd --box 1,2,3 -o ${out}/never.png)
+set_tests_properties(scripts.render_particles.box scripts.render_particles.box_outside
+  scripts.render_particles.box_malformed PROPERTIES FIXTURES_REQUIRED scripts_run RESOURCE_LOCK xvfb)
+# --around-mk on the floating box (mkbound 50: absolute mk 61) of the body run; an mk
+# without particles names the floating mks there are. Measured ink 0.102; the body alone
+# (its particles and surface, `surge post vtk --only-type floating`) 0.068: required 0.085.
+add_test(NAME scripts.render_particles.around_mk
+         COMMAND ${check} --png ${out}/around.png --size 600x300 --min-bytes 5000 --min-ink 0.085
+                 --stdout-has "view: x " --stdout-has "body surface: 6 faces"
+                 -- ${scripts}/render_particles.sh ${bodyrun}/post/vtk/parts.pvd
+                 --bodies ${bodyrun}/post/vtk/bodies.pvd --around-mk 61 --size 600x300 -o ${out}/around.png)
+add_test(NAME scripts.render_particles.around_missing_mk
+         COMMAND ${check} --rc 2 --stderr-has "--around-mk 7: no particle has that mk (floating bodies' mks: 61)"
+                 -- ${scripts}/render_particles.sh ${bodyrun}/post/vtk/parts.pvd --around-mk 7 -o ${out}/never.png)
+set_tests_properties(scripts.render_particles.around_mk scripts.render_particles.around_missing_mk
+  PROPERTIES FIXTURES_REQUIRED scripts_body_vtk RESOURCE_LOCK xvfb)
+
 # plot_floating.py: the body run's box (named "box" in its XML, mkbound 50).
 add_test(NAME scripts.plot_floating.body_run
          COMMAND ${check} --png ${out}/floating.png --min-bytes 30000 --min-ink 0.045
@@ -136,7 +169,8 @@ add_help_test(plot_displacement "${SURGE_SCRIPTS_PYTHON};${scripts}/plot_displac
   "--scaled, --no-scaled" "--boulders B111,B112" "--exp FILE.csv" "--title TITLE"
   "-o OUT, --output OUT")
 add_help_test(render_particles "${scripts}/render_particles.sh"
-  "--bodies FILE" "--time T" "--field NAME" "--size WxH" "-o OUT.png, --output OUT.png")
+  "--bodies FILE" "--time T" "--field NAME" "--size WxH" "--box XMIN,ZMIN,XMAX,ZMAX"
+  "--around-mk MK" "--margin M" "-o OUT.png, --output OUT.png")
 add_help_test(plot_floating "${SURGE_SCRIPTS_PYTHON};${scripts}/plot_floating.py"
   "--body MKBOUND|NAME" "--moving-speed V" "--title TITLE" "-o OUT, --output OUT")
 set_tests_properties(scripts.render_particles.help PROPERTIES RESOURCE_LOCK xvfb)
