@@ -4,6 +4,7 @@
 #include "surge/core/errors.hpp"
 #include "surge/solver/checkpoint.hpp"
 #include "surge/solver/excluded_log.hpp"
+#include "surge/solver/output_estimate.hpp"
 #include "surge/solver/part_output.hpp"
 #include "surge/solver/progress.hpp"
 #include "surge/solver/run_gauges.hpp"
@@ -12,6 +13,7 @@
 #include <omp.h>
 
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <iostream>
 #include <sstream>
@@ -321,6 +323,13 @@ RunOutcome Session::run() {
     pairs0_ = sim_->counters().pair_interactions;
     t0_ = sim_->time();
     log_settings();
+    {   // what the run is about to write, before it writes it
+        const OutputEstimate e = estimate_output(particles0_, loop_.next_out_index, tmax_, tout_, opt_.vtk);
+        log_->line(describe_output(e, out_));
+        std::error_code ec;
+        const auto space = fs::space(out_, ec);
+        if (auto w = output_warning(e, ec ? UINTMAX_MAX : space.available)) log_->error("surge run: warning: " + *w);
+    }
     progress_ = std::make_unique<Progress>(t0_, steps0_, tmax_, particles0_,
                                            opt_.progress_interval_s);
     try {

@@ -174,3 +174,12 @@ add_help_test(render_particles "${scripts}/render_particles.sh"
 add_help_test(plot_floating "${SURGE_SCRIPTS_PYTHON};${scripts}/plot_floating.py"
   "--body MKBOUND|NAME" "--moving-speed V" "--title TITLE" "-o OUT, --output OUT")
 set_tests_properties(scripts.render_particles.help PROPERTIES RESOURCE_LOCK xvfb)
+
+# The output estimate the run printed before its first step (issue 15) against the part
+# files it wrote: 6 parts of the 13,388-particle flat flume. The .h5 size is exact to its
+# metadata; the .vtu per particle was measured on moving water (49.3 bytes, 50 used), and
+# part_0000 (all at rest) compresses to half of it, so the estimate may exceed the files by
+# up to ~1/6 x 1/2 of the vtu share (~5 %); 15 % allowed either way.
+add_test(NAME scripts.small_run.output_estimate
+         COMMAND ${SURGE_SCRIPTS_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_output_estimate.py ${run}/out 6 0.15)
+set_tests_properties(scripts.small_run.output_estimate PROPERTIES FIXTURES_REQUIRED scripts_run)
