@@ -89,7 +89,7 @@ def simulated_series(args):
     if not others:
         raise InputError(f"{args.sim}: only the column '{SIM_TIME_COLUMN}'; expected at "
                          "least one gauge column beside it")
-    columns = args.sim_col or [others[0]]
+    columns = [table.find(c) for c in args.sim_col] if args.sim_col else [others[0]]
     stem = os.path.splitext(os.path.basename(args.sim))[0]
     series = []
     for column in columns:
@@ -121,8 +121,9 @@ def experimental_series(args):
     if len(table.header) < 2 and not (args.exp_col and args.exp_time_col):
         raise InputError(f"{args.exp}: only the column '{table.header[0]}'; expected a time "
                          "and an elevation column")
-    time_column = args.exp_time_col or table.header[0]
-    eta_column = args.exp_col or table.header[1]
+    # columns by name, with or without their unit ("eta" finds "eta [m]"), as surge post compare
+    time_column = table.find(args.exp_time_col) if args.exp_time_col else table.header[0]
+    eta_column = table.find(args.exp_col) if args.exp_col else table.header[1]
     time = np.asarray(table.numbers(time_column)) * time_factor
     eta = np.asarray(table.numbers(eta_column)) * length_factor
     stem = os.path.splitext(os.path.basename(args.exp))[0]
@@ -140,7 +141,7 @@ def parse_theory(text):
 
 
 def solitary_wave_constants(wave_height, depth):
-    """Wave number k and celerity c of the Boussinesq solitary wave (Goring 1978; DESIGN §3)."""
+    """Wave number k and celerity c of the Boussinesq solitary wave (Goring 1978; docs/design.md §3)."""
     return np.sqrt(3.0 * wave_height / (4.0 * depth**3)), np.sqrt(G * (depth + wave_height))
 
 

@@ -35,3 +35,4 @@ add_test(NAME campaign.slurm COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/campaign/slurm_
 set_tests_properties(campaign.slurm PROPERTIES LABELS slurm TIMEOUT 300 RUN_SERIAL TRUE)
 surge_test_folder(validation "surge_gencase;surge_solver;surge_post" "validation")
 add_subdirectory(scripts)  # post-processing scripts (scripts/plot_*.py, render_particles)
+add_subdirectory(docs)     # links and repository paths named in README.md and docs/*.md

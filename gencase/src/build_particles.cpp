@@ -13,7 +13,7 @@ double smoothing_length(const Constants& c, int dim, double dp) {
 
 namespace {
 
-// Resolves the "auto" constants (DESIGN.md §3):
+// Resolves the "auto" constants (docs/design.md §3):
 //   speedsystem = sqrt(g*hswl), c0 = coefsound*speedsystem, B = c0^2*rho0/gamma,
 //   m = rho0*dp^D for fluid and boundary particles.
 void resolve_constants(CaseXml& x, CaseModel& m, double fluid_zmin, double fluid_zmax, bool has_fluid) {

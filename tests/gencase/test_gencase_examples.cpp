@@ -47,7 +47,7 @@ TEST(GencaseExamples, DamBreakHasExactly80000Fluid) {
     const auto m = gen("dambreak2d.xml");
     EXPECT_EQ(m.dim, 2);
     EXPECT_EQ(count_of(m, ParticleType::Fluid), 80000u);
-    // Resolved constants (DESIGN.md 3): h = coefh sqrt(2) dp, hswl = column height, c0 = 20 sqrt(g hswl).
+    // Resolved constants (docs/design.md §3): h = coefh sqrt(2) dp, hswl = column height, c0 = 20 sqrt(g hswl).
     EXPECT_NEAR(m.constants.h, 1.2 * std::sqrt(2.0) * 0.005, 1e-12);
     EXPECT_NEAR(m.constants.hswl, 2.0 - 0.005, 1e-9);  // fluid z from dp to 2
     EXPECT_NEAR(m.constants.cs0, 20 * std::sqrt(9.81 * m.constants.hswl), 1e-9);

@@ -31,7 +31,7 @@ set_tests_properties(scripts.small_run.run PROPERTIES
   FIXTURES_REQUIRED scripts_case FIXTURES_SETUP scripts_run TIMEOUT 600)
 
 # plot_gauge.py: the in-run gauge against theory, written as PNG and PDF (-o without suffix).
-# The theory's constants for H = 0.025 m, h = 0.05 m, by hand (DESIGN.md §3):
+# The theory's constants for H = 0.025 m, h = 0.05 m, by hand (docs/design.md §3):
 # k = sqrt(3H/(4h³)) = sqrt(150) = 12.247 1/m, c = sqrt(9.81·0.075) = 0.85776 m/s, and
 # sech²(kct) = 1/2 at kct = acosh(√2) = 0.88137, so t = 0.88137/10.5053 = 0.08390 s.
 add_test(NAME scripts.plot_gauge.theory

@@ -143,7 +143,7 @@ TEST(PistonDriver, FaceOfThePistonFromItsParticles) {
 }
 
 // The solver places the piston's particles at r0 + X(t) dir with velocity dX/dt dir at every
-// step (the driver's pose, DESIGN.md §3), while the fluid in front of it is pushed.
+// step (the driver's pose, docs/design.md §3), while the fluid in front of it is pushed.
 TEST(PistonDriver, MovesItsParticlesInASimulation) {
     CaseModel m = test::still_tank_2d(0.3, 0.05, 0.005, 2);
     const int mk = m.mkboundfirst + 10;
