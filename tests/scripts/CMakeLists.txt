@@ -153,6 +153,19 @@ add_test(NAME scripts.plot_floating.no_bodies
          COMMAND ${check} --rc 2 --stderr-has "no_bodies.csv: column 'time [s]' has no data rows"
                  -- ${SURGE_SCRIPTS_PYTHON} ${scripts}/plot_floating.py ${out}/no_bodies.csv -o ${out}/never)
 
+# scripts/demo.sh, the whole job (label validation: minutes): it must print
+# the paths of its plots and render, which must be images with data in them.
+set(demo ${CMAKE_CURRENT_BINARY_DIR}/demo)
+add_test(NAME scripts.demo
+         COMMAND ${check} --timeout 1800 --png ${demo}/boulder_render.png --min-bytes 20000 --min-ink 0.3
+                 --file ${demo}/gauge_x1.03.png --file ${demo}/boulder_motion.png
+                 --stdout-has "gauge plot           ${demo}/gauge_x1.03.png"
+                 --stdout-has "boulder plot         ${demo}/boulder_motion.png"
+                 --stdout-has "boulder render       ${demo}/boulder_render.png"
+                 -- ${PROJECT_SOURCE_DIR}/scripts/demo.sh ${demo})
+set_tests_properties(scripts.demo PROPERTIES LABELS validation TIMEOUT 2000 RESOURCE_LOCK xvfb
+  ENVIRONMENT "SURGE_BUILD_DIR=${CMAKE_BINARY_DIR}")
+
 # --help exits 0 and names every option, with its argument as the help lists it.
 function(add_help_test name command)
   set(wanted)
