@@ -98,7 +98,7 @@ def main():
                 continue  # the test build stands in for these
             if args.cap:
                 line = cap_command(line, args.cap)
-            shell.append(f'echo "guide\\$ {line.replace(chr(34), chr(92) + chr(34))}"')
+            shell.append(f'echo "guide [$SECONDS s]\\$ {line.replace(chr(34), chr(92) + chr(34))}"')
             shell.append(line)
             count += 1
     scripts.insert(0, ("bash", "\n".join(shell) + "\n"))
