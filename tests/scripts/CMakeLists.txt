@@ -196,3 +196,25 @@ set_tests_properties(scripts.render_particles.help PROPERTIES RESOURCE_LOCK xvfb
 add_test(NAME scripts.small_run.output_estimate
          COMMAND ${SURGE_SCRIPTS_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_output_estimate.py ${run}/out 6 0.15)
 set_tests_properties(scripts.small_run.output_estimate PROPERTIES FIXTURES_REQUIRED scripts_run)
+
+# One header style across outputs, with 2-D quantities per metre of width (issue 15): the
+# in-run gauges, floating.csv and excluded.csv of both runs (2-D cases), and what `surge post
+# gauges|paddle|energy|floating` write from them; and the checker refuses a file with the
+# old `time[s]` style and a 2-D mass in [kg] (data/bad_headers.csv).
+set(headers ${CMAKE_CURRENT_BINARY_DIR}/headers)
+add_test(NAME scripts.csv_headers
+         COMMAND sh -c "mkdir -p '${headers}' && \
+'$<TARGET_FILE:surge>' post gauges '${run}' --x 0.6 -o '${headers}/gauges.csv' && \
+'$<TARGET_FILE:surge>' post paddle '${run}' --x 0.6 -o '${headers}/paddle.csv' && \
+'$<TARGET_FILE:surge>' post energy '${bodyrun}' -o '${headers}/energy.csv' && \
+'$<TARGET_FILE:surge>' post floating '${bodyrun}' -o '${headers}/floating_summary.csv' && \
+${SURGE_SCRIPTS_PYTHON} '${CMAKE_CURRENT_SOURCE_DIR}/check_csv_headers.py' --per-metre '${headers}'/*.csv \
+'${run}'/out/gauges/*.csv '${run}'/out/excluded.csv '${bodyrun}'/out/floating.csv '${bodyrun}'/out/excluded.csv")
+set_tests_properties(scripts.csv_headers PROPERTIES FIXTURES_REQUIRED "scripts_run;scripts_body_run"
+  PASS_REGULAR_EXPRESSION "check_csv_headers: [0-9]+ columns in 10 files, 0 bad")
+add_test(NAME scripts.csv_headers.finds_bad
+         COMMAND ${check} --rc 1 --stdout-has "1 files, 2 bad"
+                 --stdout-has "bad_headers.csv: column 'time[s]': expected 'name' or 'name [unit]'"
+                 --stdout-has "bad_headers.csv: column 'mass [kg]': a 2-D case gives it per metre of width ([kg/m])"
+                 -- ${SURGE_SCRIPTS_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_csv_headers.py --per-metre
+                 ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_headers.csv)
