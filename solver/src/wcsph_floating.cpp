@@ -1,4 +1,4 @@
-// Wcsph: floating bodies (DESIGN.md §3; floating_system.hpp, floating_force.hpp).
+// Wcsph: floating bodies (docs/design.md §3; floating_system.hpp, floating_force.hpp).
 //
 // Each body's particles are a moving-boundary group whose driver is the body's pose. In
 // the symplectic step the bodies get the same midpoint rule as the fluid:

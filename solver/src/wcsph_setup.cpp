@@ -73,7 +73,7 @@ Wcsph<D>::Wcsph(const CaseModel& model) {
     const Parameters& par = model.parameters;
     const double dp = model.dp;
     if (!(dp > 0)) throw RunError("case '" + model.name + "': dp must be positive");
-    // Resolved constants, computed here when the case left them at 0 (DESIGN.md §3).
+    // Resolved constants, computed here when the case left them at 0 (docs/design.md §3).
     const double g = cst.gravity.norm();
     double h = cst.h > 0 ? cst.h : (cst.hdp > 0 ? cst.hdp * dp : cst.coefh * std::sqrt(D * dp * dp));
     double c0 = cst.cs0 > 0 ? cst.cs0 : cst.speedsound;

@@ -1,4 +1,4 @@
-// Wcsph: one time step (DESIGN.md §3, time integration, dt and exclusion).
+// Wcsph: one time step (docs/design.md §3, time integration, dt and exclusion).
 #include "surge/core/errors.hpp"
 #include "surge/solver/integrators.hpp"
 #include "surge/solver/interaction.hpp"
@@ -239,7 +239,7 @@ void Wcsph<D>::advance() {
     sort_and_compact();
 }
 
-// Fluid leaving the valid state is removed (DESIGN.md §3, excluded particles).
+// Fluid leaving the valid state is removed (docs/design.md §3, excluded particles).
 template <int D>
 void Wcsph<D>::exclude_and_check() {
     const std::size_t n = p_.size(), nb = nbound_;

@@ -5,6 +5,10 @@ set(check ${SURGE_SCRIPTS_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/../scripts/check_o
 add_test(NAME docs.links
          COMMAND ${check} --stdout-has " 0 missing"
                  -- ${SURGE_SCRIPTS_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_links.py ${PROJECT_SOURCE_DIR})
+# And every document the code cites (docs/design.md §3 in the solver's headers, ...) exists.
+add_test(NAME docs.links.sources
+         COMMAND ${check} --stdout-has "documents cited in the code, 0 missing"
+                 -- ${SURGE_SCRIPTS_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_links.py ${PROJECT_SOURCE_DIR} --sources)
 add_test(NAME docs.links.finds_broken
          COMMAND ${check} --rc 1
                  --stdout-has "broken.md:6: link to ../../../docs/no_such_page.md: no such file"

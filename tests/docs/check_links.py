@@ -13,12 +13,18 @@ exists: README.md, docs/*.md and bench/README.md (or the files given).
   (solver/include/surge/solver/, solver/src/): it must then name a file that exists
   somewhere under that library.
 
+With --sources, the repository's code instead (the C++, Python, shell and CMake files git
+tracks, but for tests/docs/, which holds broken references on purpose): every document it
+cites as docs/NAME.md, bench/NAME.md or a top-level NAME.md in capitals (README.md) must
+exist relative to the repository root.
+
 Prints one line per missing target, FILE:LINE: what is missing; exit code 1 if any.
 """
 
 import glob
 import os
 import re
+import subprocess
 import sys
 
 TOP = ("core", "gencase", "solver", "post", "campaign", "cli", "tests", "examples",
@@ -89,9 +95,39 @@ def check(root, doc):
     return problems
 
 
+SOURCE_DOC = re.compile(r"(?<![\w/.$-])((?:docs|bench)/[\w./-]*\.md|[A-Z][A-Z_]*\.md)\b")
+SOURCE_SUFFIXES = (".cpp", ".hpp", ".h", ".py", ".sh", ".txt", ".cmake")
+
+
+def check_sources(root):
+    """The documents the code cites: (problems, count)."""
+    listed = subprocess.run(["git", "-C", root, "ls-files", "-z"], capture_output=True,
+                            check=True).stdout.decode().split("\0")
+    problems, count = [], 0
+    for rel in sorted(filter(None, listed)):
+        if not rel.endswith(SOURCE_SUFFIXES) or rel.startswith("tests/docs/"):
+            continue
+        path = os.path.join(root, rel)
+        if not os.path.isfile(path):
+            continue
+        with open(path, encoding="utf-8", errors="replace") as f:
+            for number, line in enumerate(f, start=1):
+                for doc in SOURCE_DOC.findall(line):
+                    count += 1
+                    if not os.path.isfile(os.path.join(root, doc)):
+                        problems.append(f"{rel}:{number}: {doc}: no such document in the repository")
+    return problems, count
+
+
 def main():
+    if len(sys.argv) == 3 and sys.argv[2] == "--sources":
+        problems, count = check_sources(os.path.abspath(sys.argv[1]))
+        for p in problems:
+            print(p)
+        print(f"check_links: {count} documents cited in the code, {len(problems)} missing")
+        return 1 if problems else 0
     if len(sys.argv) < 2:
-        print("usage: check_links.py REPO_ROOT [FILE.md ...]", file=sys.stderr)
+        print("usage: check_links.py REPO_ROOT [FILE.md ... | --sources]", file=sys.stderr)
         return 2
     root = os.path.abspath(sys.argv[1])
     docs = [os.path.abspath(d) for d in sys.argv[2:]]

@@ -1,4 +1,4 @@
-// Tait equation of state (Monaghan 1994; Batchelor 1967), DESIGN.md §3:
+// Tait equation of state (Monaghan 1994; Batchelor 1967), docs/design.md §3:
 //   p = B [(rho/rho0)^gamma - 1],  B = c0^2 rho0 / gamma.
 #pragma once
 

@@ -1,4 +1,4 @@
-// Fluid force and torque on floating bodies (DESIGN.md §3, floating bodies).
+// Fluid force and torque on floating bodies (docs/design.md §3, floating bodies).
 //
 //   a_k = −Σ_b m_b [(p_k + p_b)/(ρ_k ρ_b) + Π_kb] ∇_k W_kb   over FLUID neighbours b only
 //   F   = Σ_k m_k a_k,      T = Σ_k (r_k − r_c) × m_k a_k,    m_k = ρ0 dp^D

@@ -1,7 +1,7 @@
 // Collision shapes for ODE from the solids gencase drew (CaseModel::solids).
 //
 // A solid is recorded as drawn: its outer particles sit on that surface, and the real
-// surface of the wall or body lies dp/2 beyond (DESIGN.md §3, boundaries). Contact must
+// surface of the wall or body lies dp/2 beyond (docs/design.md §3, boundaries). Contact must
 // happen at the real surfaces, so every shape is grown outward by r = dp/2.
 #pragma once
 

@@ -6,7 +6,7 @@
 // body is as a RigidPose relative to the initial configuration, so the particles follow
 // rigidly: r_k = c + R (r_k0 - c0), v_k = v_c + w x (r_k - c), n_k = R n_k0.
 //
-// Symplectic coupling (DESIGN.md §3): begin_step() remembers the bodies at t_n; the
+// Symplectic coupling (docs/design.md §3): begin_step() remembers the bodies at t_n; the
 // predictor calls advance(t_n, dt/2, F_n) and the corrector advance(t_n, dt, F_n+1/2),
 // each starting from the state at t_n, so bodies and fluid use the same midpoint rule.
 #pragma once

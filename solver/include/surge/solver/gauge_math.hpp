@@ -1,5 +1,5 @@
 // Free-surface elevation and point probes from particles, as DualSPHysics MeasureTool
-// computes them (DESIGN.md §3, Gauges). Shared by the in-run gauges and `surge post
+// computes them (docs/design.md §3, Gauges). Shared by the in-run gauges and `surge post
 // gauges`, so both give the same number for the same particles.
 //
 // Elevation at (x, y): sample the vertical segment [z0, z1] every dz; at each sample the

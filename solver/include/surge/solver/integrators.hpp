@@ -1,4 +1,4 @@
-// Time integration of one particle (DESIGN.md §3), shared by the solver and the tests.
+// Time integration of one particle (docs/design.md §3), shared by the solver and the tests.
 //
 // Symplectic position-Verlet (Leimkuhler et al. 1996; DualSPHysics StepAlgorithm 2):
 //   predictor  r½ = r + dt/2 v,   v½ = v + dt/2 F,   ρ½ = ρ + dt/2 Dρ        (forces at n)

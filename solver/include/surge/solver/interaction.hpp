@@ -1,4 +1,4 @@
-// The particle interaction (DESIGN.md §3): momentum, continuity, viscosity and density
+// The particle interaction (docs/design.md §3): momentum, continuity, viscosity and density
 // diffusion, gathered per particle a over its neighbours b (each thread writes only its own
 // particles, so the result does not depend on the thread count).
 //

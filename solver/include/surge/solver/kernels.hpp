@@ -1,4 +1,4 @@
-// SPH smoothing kernels, written once for D = 2 and 3 (DESIGN.md §3).
+// SPH smoothing kernels, written once for D = 2 and 3 (docs/design.md §3).
 //
 // Each kernel gives W(r) and the factor F(r) = (dW/dr)/r, so that
 // grad_a W_ab = F(r) * r_ab without normalising r_ab (one sqrt per pair, for q).

@@ -1,4 +1,4 @@
-// Modified dynamic boundary conditions (mDBC; English et al. 2022, DESIGN.md §3).
+// Modified dynamic boundary conditions (mDBC; English et al. 2022, docs/design.md §3).
 //
 // A boundary particle b with normal n_b (pointing to the wall surface, which lies dp/2
 // beyond the outermost layer) has its ghost node r_g = r_b + 2 n_b inside the fluid. At r_g

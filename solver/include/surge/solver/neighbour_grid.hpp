@@ -1,4 +1,4 @@
-// Cell grid for the neighbour search (DESIGN.md §3, §4): cells of size 2h (the kernel
+// Cell grid for the neighbour search (docs/design.md §3, §4): cells of size 2h (the kernel
 // support), particles reordered by cell with a stable counting sort so that each cell,
 // and each row of three neighbouring cells along x, is one contiguous index range.
 //

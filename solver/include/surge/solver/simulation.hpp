@@ -15,7 +15,7 @@
 
 namespace surge::solver {
 
-// Why a fluid particle left the simulation (DESIGN.md §3, excluded particles).
+// Why a fluid particle left the simulation (docs/design.md §3, excluded particles).
 enum class ExclusionReason : std::uint8_t { DensityLow, DensityHigh, NonFinite, OutOfDomain };
 const char* to_string(ExclusionReason r);
 
