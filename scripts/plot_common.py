@@ -105,6 +105,13 @@ def still_level(values):
     return sum(before) / len(before)
 
 
+def add_title_and_output(parser):
+    """The options every plot script shares: --title and -o/--output (see output_paths)."""
+    parser.add_argument("--title", help="figure title (default: none)")
+    parser.add_argument("-o", "--output", required=True, metavar="OUT",
+                        help="output: OUT.png and OUT.pdf, or exactly OUT if it ends in .png/.pdf")
+
+
 def output_paths(out):
     """-o OUT: exactly OUT if it ends in .png or .pdf, else OUT.png and OUT.pdf."""
     if out.lower().endswith((".png", ".pdf")):

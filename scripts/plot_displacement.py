@@ -14,7 +14,7 @@ import matplotlib
 matplotlib.use("Agg")  # files only, no display
 import matplotlib.pyplot as plt  # noqa: E402
 
-from plot_common import InputError, output_paths, read_table, run_main, save_figure  # noqa: E402
+from plot_common import InputError, add_title_and_output, output_paths, read_table, run_main, save_figure  # noqa: E402
 
 PROGRAM = "plot_displacement.py"
 BOULDER, SCALE, POSITION = "boulder", "scale", "xb0_over_xb"
@@ -42,9 +42,7 @@ def parse_arguments():
     parser.add_argument("--exp", metavar="FILE.csv",
                         help="experimental points, columns boulder, xb0_over_xb, "
                         "displacement [m] (plotted as given, also with --scaled)")
-    parser.add_argument("--title", help="figure title (default: none)")
-    parser.add_argument("-o", "--output", required=True, metavar="OUT",
-                        help="output: OUT.png and OUT.pdf, or exactly OUT if it ends in .png/.pdf")
+    add_title_and_output(parser)
     return parser.parse_args()
 
 

@@ -19,7 +19,7 @@ matplotlib.use("Agg")  # files only, no display
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from plot_common import InputError, output_paths, read_table, run_main, save_figure  # noqa: E402
+from plot_common import InputError, add_title_and_output, output_paths, read_table, run_main, save_figure  # noqa: E402
 
 PROGRAM = "plot_floating.py"
 STILL_MOVING_SPEED = 1e-3  # m/s, as `surge post floating --moving-speed`
@@ -40,9 +40,7 @@ def parse_arguments():
     parser.add_argument("--moving-speed", type=float, default=STILL_MOVING_SPEED, metavar="V",
                         help="speed in m/s above which a body is reported as still moving at "
                         "the last output (default: 0.001, as surge post floating)")
-    parser.add_argument("--title", help="figure title (default: none)")
-    parser.add_argument("-o", "--output", required=True, metavar="OUT",
-                        help="output: OUT.png and OUT.pdf, or exactly OUT if it ends in .png/.pdf")
+    add_title_and_output(parser)
     return parser.parse_args()
 
 

@@ -18,8 +18,8 @@ matplotlib.use("Agg")  # files only, no display
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from plot_common import (InputError, output_paths, read_table, run_main, save_figure,  # noqa: E402
-                         still_level)
+from plot_common import (InputError, add_title_and_output, output_paths, read_table,  # noqa: E402
+                         run_main, save_figure, still_level)
 
 PROGRAM = "plot_gauge.py"
 G = 9.81  # m/s², as the solver's examples
@@ -60,9 +60,7 @@ def parse_arguments():
     parser.add_argument("--align", choices=["peak", "none"], default="peak",
                         help="'peak' shifts each series so its maximum is at t = 0 "
                         "(default: peak)")
-    parser.add_argument("--title", help="figure title (default: none)")
-    parser.add_argument("-o", "--output", required=True, metavar="OUT",
-                        help="output: OUT.png and OUT.pdf, or exactly OUT if it ends in .png/.pdf")
+    add_title_and_output(parser)
     return parser.parse_args()
 
 
