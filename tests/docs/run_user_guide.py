@@ -1,9 +1,9 @@
 #!/usr/bin/python3
 """Runs every command of docs/user_guide.md, in order, in a fresh copy of the repository.
 
-The commands are the guide's indented code blocks: shell blocks run in one bash script
-(set -euo pipefail, so the first failing command stops it and is named), Python blocks
-(starting with `import`) with Debian's python3 in the same folder.
+The commands are the guide's indented code blocks, run in the guide's order as one bash
+script (set -euo pipefail, so the first failing command stops it and is named); a Python
+block (starting with `import`) runs in its place with Debian's python3.
 
   run_user_guide.py ROOT WORKDIR --build BUILD_DIR --cap T   (default suite)
       the copy gets BUILD_DIR's surge on PATH instead of running scripts/setup.sh and
@@ -87,11 +87,14 @@ def main():
         if os.path.isdir(deps):
             os.symlink(os.path.realpath(deps), os.path.join(work, ".deps"))
         shell.append(f'export PATH="{os.path.join(os.path.abspath(args.build), "cli")}:$PATH"')
-    count = 0
-    scripts = []
+    count, python_blocks = 0, 0
     for block in guide_blocks(os.path.join(root, "docs", "user_guide.md")):
         if block[0].startswith("import "):
-            scripts.append(("python", "\n".join(block)))
+            # In its place among the commands, with Debian's python3, from a here-document.
+            python_blocks += 1
+            shell.append(f'echo "guide [$SECONDS s]\\$ (Python block {python_blocks})"')
+            shell.append("/usr/bin/python3 - <<'SURGE_GUIDE_PYTHON'\n" + "\n".join(block)
+                         + "\nSURGE_GUIDE_PYTHON")
             continue
         for line in block:
             if args.build and re.match(r"scripts/(setup|build)\.sh\b|export PATH=", line):
@@ -101,16 +104,13 @@ def main():
             shell.append(f'echo "guide [$SECONDS s]\\$ {line.replace(chr(34), chr(92) + chr(34))}"')
             shell.append(line)
             count += 1
-    scripts.insert(0, ("bash", "\n".join(shell) + "\n"))
     start = time.time()
-    for kind, text in scripts:
-        runner = ["bash", "-c", text] if kind == "bash" else ["/usr/bin/python3", "-c", text]
-        result = subprocess.run(runner, cwd=work)
-        if result.returncode != 0:
-            print(f"run_user_guide: a {kind} block failed (exit code {result.returncode})")
-            return 1
-    print(f"run_user_guide: {count} shell commands and {len(scripts) - 1} Python block(s) of "
-          f"docs/user_guide.md ran in {work} in {time.time() - start:.0f} s")
+    result = subprocess.run(["bash", "-c", "\n".join(shell) + "\n"], cwd=work)
+    if result.returncode != 0:
+        print(f"run_user_guide: the guide's commands failed (exit code {result.returncode})")
+        return 1
+    print(f"run_user_guide: {count} shell commands and {python_blocks} Python block(s) of "
+          f"docs/user_guide.md ran in order in {work} in {time.time() - start:.0f} s")
     return 0
 
 
