@@ -60,6 +60,7 @@ int main(int argc, char** argv) {
         std::cerr << "surge: error: " << bad << "\n";
         return ec::kUsage;
     }
+    surge::campaign::add_place_command(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::RuntimeError& e) {

@@ -1,4 +1,5 @@
-"""Shared pieces of the plotting scripts (plot_gauge.py, plot_displacement.py).
+"""Shared pieces of the plotting scripts (plot_gauge.py, plot_displacement.py,
+plot_floating.py).
 
 Reading CSV files with a header, with one clear error line per bad input (file, line,
 column, what was expected), and writing a figure as PNG and PDF. Debian's python3 with
@@ -24,6 +25,15 @@ class Table:
         self.path = path
         self.header = header
         self.rows = rows  # list of (line_number, [cells])
+
+    def find(self, name):
+        """The column called name, with or without its unit: 'cx' finds 'cx [m]' (and the
+        older style 'cx[m]')."""
+        for column in self.header:
+            if column == name or column.split("[")[0].rstrip() == name:
+                return column
+        raise InputError(f"{self.path}: no column '{name}'; available: "
+                         + ", ".join(f"'{c}'" for c in self.header))
 
     def require(self, column):
         if column not in self.header:
@@ -79,6 +89,27 @@ def read_table(path):
                              f"{len(header)} ({', '.join(header)})")
         rows.append((line, [c.strip() for c in cells]))
     return Table(path, header, rows)
+
+
+def still_level(values):
+    """A record's level before its wave (as `surge post compare --zero mean-before-peak`):
+    the mean of the samples before the first that rises above v0 + 10 % of (peak - v0),
+    v0 the first sample; at least the first sample."""
+    first, peak = values[0], max(values)
+    rise = first + 0.1 * (peak - first)
+    before = [values[0]]
+    for value in values[1:]:
+        if value > rise:
+            break
+        before.append(value)
+    return sum(before) / len(before)
+
+
+def add_title_and_output(parser):
+    """The options every plot script shares: --title and -o/--output (see output_paths)."""
+    parser.add_argument("--title", help="figure title (default: none)")
+    parser.add_argument("-o", "--output", required=True, metavar="OUT",
+                        help="output: OUT.png and OUT.pdf, or exactly OUT if it ends in .png/.pdf")
 
 
 def output_paths(out):

@@ -3,7 +3,7 @@
 wave, each series shifted in time so that its maximum sits at t = 0 (as the founding study
 compares records in its Fig. 2).
 
-Usage: scripts/plot_gauge.py SIM.csv [--sim-col NAME ...] [--zero first|none]
+Usage: scripts/plot_gauge.py SIM.csv [--sim-col NAME ...] [--zero first|mean-before-peak|none]
            [--exp FILE.csv [--exp-col NAME] [--exp-time-col NAME] [--exp-units s,m]]
            [--theory H,h] [--align peak|none] [--title TEXT] -o OUT
 Documented in docs/plots.md.
@@ -18,7 +18,8 @@ matplotlib.use("Agg")  # files only, no display
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from plot_common import InputError, output_paths, read_table, run_main, save_figure  # noqa: E402
+from plot_common import (InputError, add_title_and_output, output_paths, read_table,  # noqa: E402
+                         run_main, save_figure, still_level)
 
 PROGRAM = "plot_gauge.py"
 G = 9.81  # m/s², as the solver's examples
@@ -40,9 +41,11 @@ def parse_arguments():
     parser.add_argument("--sim-col", action="append", metavar="NAME",
                         help="column of SIM.csv to plot; repeat for several "
                         "(default: the first column after 'time [s]')")
-    parser.add_argument("--zero", choices=["first", "none"],
+    parser.add_argument("--zero", choices=["first", "mean-before-peak", "none"],
                         help="'first' subtracts each column's first value so that still "
-                        "water reads 0 (default: first for z_surface columns, none otherwise)")
+                        "water reads 0, 'mean-before-peak' its mean before the wave rises by "
+                        "10 %% of its peak (as surge post compare; default: first for "
+                        "z_surface columns, none otherwise)")
     parser.add_argument("--exp", metavar="FILE.csv", help="experimental record, a CSV with a header")
     parser.add_argument("--exp-col", metavar="NAME",
                         help="elevation column of --exp (default: its second column)")
@@ -57,9 +60,7 @@ def parse_arguments():
     parser.add_argument("--align", choices=["peak", "none"], default="peak",
                         help="'peak' shifts each series so its maximum is at t = 0 "
                         "(default: peak)")
-    parser.add_argument("--title", help="figure title (default: none)")
-    parser.add_argument("-o", "--output", required=True, metavar="OUT",
-                        help="output: OUT.png and OUT.pdf, or exactly OUT if it ends in .png/.pdf")
+    add_title_and_output(parser)
     return parser.parse_args()
 
 
@@ -86,7 +87,7 @@ def simulated_series(args):
     if not others:
         raise InputError(f"{args.sim}: only the column '{SIM_TIME_COLUMN}'; expected at "
                          "least one gauge column beside it")
-    columns = args.sim_col or [others[0]]
+    columns = [table.find(c) for c in args.sim_col] if args.sim_col else [others[0]]
     stem = os.path.splitext(os.path.basename(args.sim))[0]
     series = []
     for column in columns:
@@ -97,6 +98,8 @@ def simulated_series(args):
         zero = args.zero or ("first" if column.startswith("z_surface") else "none")
         if zero == "first":
             values = values - values[0]
+        elif zero == "mean-before-peak":
+            values = values - still_level(list(values))
         name = column.split(" [")[0] if "@" in column else f"{stem} {column.split(' [')[0]}"
         series.append(Series(f"SPH {name}", time, values))
     return series
@@ -116,8 +119,9 @@ def experimental_series(args):
     if len(table.header) < 2 and not (args.exp_col and args.exp_time_col):
         raise InputError(f"{args.exp}: only the column '{table.header[0]}'; expected a time "
                          "and an elevation column")
-    time_column = args.exp_time_col or table.header[0]
-    eta_column = args.exp_col or table.header[1]
+    # columns by name, with or without their unit ("eta" finds "eta [m]"), as surge post compare
+    time_column = table.find(args.exp_time_col) if args.exp_time_col else table.header[0]
+    eta_column = table.find(args.exp_col) if args.exp_col else table.header[1]
     time = np.asarray(table.numbers(time_column)) * time_factor
     eta = np.asarray(table.numbers(eta_column)) * length_factor
     stem = os.path.splitext(os.path.basename(args.exp))[0]
@@ -135,7 +139,7 @@ def parse_theory(text):
 
 
 def solitary_wave_constants(wave_height, depth):
-    """Wave number k and celerity c of the Boussinesq solitary wave (Goring 1978; DESIGN §3)."""
+    """Wave number k and celerity c of the Boussinesq solitary wave (Goring 1978; docs/design.md §3)."""
     return np.sqrt(3.0 * wave_height / (4.0 * depth**3)), np.sqrt(G * (depth + wave_height))
 
 

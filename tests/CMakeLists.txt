@@ -36,3 +36,4 @@ set_tests_properties(campaign.slurm PROPERTIES LABELS slurm TIMEOUT 300 RUN_SERI
 surge_test_folder(validation "surge_gencase;surge_solver;surge_post" "validation")
 add_subdirectory(scripts)  # post-processing scripts (scripts/plot_*.py, render_particles)
 add_subdirectory(fuzz)     # fuzz targets of the readers: a short run per target (label fuzz)
+add_subdirectory(docs)     # links and repository paths named in README.md and docs/*.md

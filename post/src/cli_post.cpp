@@ -137,20 +137,29 @@ void add_paddle(CLI::App& post) {
 void add_floating(CLI::App& post) {
     struct Opt {
         std::string casedir, output;
+        double moving_speed = kStillMovingSpeed;
     };
     auto o = std::make_shared<Opt>();
     auto* cmd = post.add_subcommand(
         "floating",
-        "Motion of each floating body from out/floating.csv: initial and final centre, "
-        "displacement, maximum speed and rotation, transport mode (none, sliding, "
-        "rolling/overturned)");
+        "Motion of each floating body from out/floating.csv, named by its mkbound and its "
+        "chrono bodyfloating id: initial and final centre, displacement, maximum speed and "
+        "rotation, transport mode (none, sliding, rolling/overturned), and whether it still "
+        "moves at the last output");
     cmd->add_option("CASEDIR", o->casedir, "Case folder run by `surge run`")->required();
     cmd->add_option("-o,--output", o->output, "CSV file to write (default: standard output)");
+    cmd->add_option("--moving-speed", o->moving_speed,
+                    "A body faster than this at the last output (m/s; default 0.001, the slip "
+                    "speed of static friction) is flagged as still moving");
     cmd->callback([o] {
+        if (!(o->moving_speed >= 0))
+            throw InputError("--moving-speed", 0, "", "expected a speed >= 0 in m/s");
         const auto lock = lock_if_inside(o->casedir, o->output, "floating");
-        const auto s = summarize_floating(o->casedir);
+        const auto s = summarize_floating(o->casedir, 0, o->moving_speed);
         write_table(o->output, "floating", std::to_string(s.size()) + " bodies",
                     [&](std::ostream& os) { write_floating_summary(os, s); });
+        for (const auto& w : still_moving_warnings(s, o->moving_speed))
+            std::cerr << "surge post floating: warning: " << w << "\n";
     });
 }
 
@@ -158,6 +167,7 @@ void add_compare(CLI::App& post) {
     struct Opt {
         std::string sim, exp, sim_time, exp_time, sim_col, exp_col, output;
         std::string align = "peak";
+        std::string zero = "none";
     };
     auto o = std::make_shared<Opt>();
     auto* cmd = post.add_subcommand(
@@ -173,14 +183,23 @@ void add_compare(CLI::App& post) {
     cmd->add_option("--exp-time-col", o->exp_time, "Time column of EXP (default: the first)");
     cmd->add_option("--align", o->align, "peak: shift SIM in time so the maxima coincide (as the founding study); none: compare as recorded")
         ->check(CLI::IsMember({"peak", "none"}));
+    cmd->add_option("--zero", o->zero,
+                    "Baseline subtracted from both records before comparing: first (the first "
+                    "value), mean-before-peak (the mean before the record rises by 10 % of its "
+                    "peak) or none (default). An in-run gauge records the surface level z: zero "
+                    "it to compare with an elevation eta");
     cmd->add_option("-o,--output", o->output, "JSON report to write (the summary line always goes to standard output)");
     cmd->callback([o] {
-        const auto sim = time_series(read_csv_table(o->sim), o->sim_time, o->sim_col);
-        const auto exp = time_series(read_csv_table(o->exp), o->exp_time, o->exp_col);
+        const Zero zero = parse_zero(o->zero);
+        auto sim = time_series(read_csv_table(o->sim), o->sim_time, o->sim_col);
+        auto exp = time_series(read_csv_table(o->exp), o->exp_time, o->exp_col);
+        zero_series(sim, zero);
+        zero_series(exp, zero);
         const Align align = o->align == "peak" ? Align::Peak : Align::None;
         const auto r = compare_series(sim, exp, align);
         if (!o->output.empty())
-            write_output_file(o->output, [&](std::ostream& out) { write_compare_json(out, sim, exp, align, r); });
+            write_output_file(o->output, [&](std::ostream& out) { write_compare_json(out, sim, exp, align, zero, r); });
+        for (const auto& w : r.warnings) std::cerr << "surge post compare: warning: " << w << "\n";
         std::cout << compare_summary(r) << "\n";
     });
 }

@@ -8,6 +8,7 @@
 #include "surge/solver/run/checkpoint.hpp"
 #include "surge/solver/run/excluded_log.hpp"
 #include "surge/solver/run/input_check.hpp"
+#include "surge/solver/run/output_estimate.hpp"
 #include "surge/solver/run/part_output.hpp"
 #include "surge/solver/run/progress.hpp"
 #include "surge/solver/run/signals.hpp"
@@ -19,6 +20,7 @@
 
 #include <cerrno>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <iostream>
 #include <sstream>
@@ -208,7 +210,7 @@ void Session::start_fresh() {
     pvd_ = std::make_unique<PvdSeries>(out_ / "parts.pvd");
     gauges_ = std::make_unique<GaugeRecorder>(model_, out_ / "gauges", tout_, nullptr);
     if (!sim_->floating_records().empty())
-        floating_ = std::make_unique<FloatingLog>(out_ / "floating.csv", -1);
+        floating_ = std::make_unique<FloatingLog>(out_ / "floating.csv", -1, model_.dim);
     loop_.tout = tout_;
     eps_ = 1e-9 * tout_;
     loop_.next_out_k = 0;
@@ -248,7 +250,7 @@ void Session::start_from_checkpoint() {
     if (!sim_->floating_records().empty()) {
         if (loop_.floating_bytes < 0)
             throw RunError(ckpt.string() + ": has no record of floating.csv; run without --restart");
-        floating_ = std::make_unique<FloatingLog>(out_ / "floating.csv", loop_.floating_bytes);
+        floating_ = std::make_unique<FloatingLog>(out_ / "floating.csv", loop_.floating_bytes, model_.dim);
     }
     if (opt_.vtk) pvd_->rewrite();
 }
@@ -426,6 +428,13 @@ RunOutcome Session::run() {
     log_settings();
     // A summary from the start, so that one exists (status "running") whatever happens.
     summary("running", "running since " + started_utc_).write(out_ / "run_summary.json");
+    {   // what the run is about to write, before it writes it
+        const OutputEstimate e = estimate_output(particles0_, loop_.next_out_index, tmax_, tout_, opt_.vtk);
+        log_->line(describe_output(e, out_));
+        std::error_code ec;
+        const auto space = fs::space(out_, ec);
+        if (auto w = output_warning(e, ec ? UINTMAX_MAX : space.available)) log_->error("surge run: warning: " + *w);
+    }
     progress_ = std::make_unique<Progress>(t0_, steps0_, tmax_, particles0_,
                                            opt_.progress_interval_s);
     try {

@@ -1,4 +1,4 @@
-// Wcsph: one time step (DESIGN.md §3, time integration, dt and exclusion).
+// Wcsph: one time step (docs/design.md §3, time integration, dt and exclusion).
 #include "surge/core/errors.hpp"
 #include "surge/solver/sph/integrators.hpp"
 #include "surge/solver/sph/phase_timer.hpp"

@@ -7,6 +7,7 @@
 #include <Eigen/Geometry>
 
 #include <filesystem>
+#include <string>
 #include <vector>
 
 namespace surge::solver {
@@ -34,13 +35,14 @@ Vec3 roll_pitch_yaw_deg(const Eigen::Quaterniond& q);
 //   time, mk, mkbound, mass, cx cy cz (centre), vx vy vz, wx wy wz (rad/s),
 //   roll pitch yaw (deg), qw qx qy qz, fluid_fx.. fluid_tz (SPH force/torque about the
 //   centre), contact_fx.. contact_tz (ODE contacts: bed, walls, other bodies).
-// In 2-D cases forces and masses are per metre of width (the SPH sums are).
+// In 2-D cases forces and masses are per metre of width (the SPH sums are), and the
+// header says so: mass [kg/m], fluid_fx [N/m], fluid_tx [N*m/m].
 class FloatingLog {
 public:
     // Fresh (keep_bytes < 0): writes the header. Restart: cuts the file back to the length
     // the checkpoint recorded (the rows written up to it, exactly) and goes on from there;
     // the rows after it are written again by the rerun.
-    FloatingLog(const std::filesystem::path& file, long long keep_bytes);
+    FloatingLog(const std::filesystem::path& file, long long keep_bytes, int dim = 3);
     // One row per body, all of them or none (a failed write is cut back).
     void append(double time, const std::vector<FloatingRecord>& bodies);
     long long bytes() const { return out_.bytes(); }
@@ -50,6 +52,7 @@ private:
     AppendFile out_;
 };
 
-extern const char* const kFloatingCsvHeader;
+// The header line (no newline) for a case of dimension dim.
+std::string floating_csv_header(int dim);
 
 }  // namespace surge::solver
