@@ -128,9 +128,12 @@ private:
 ShapePtr load_stl(const std::string& file, const Transform& t, bool planar,
                   const std::string& xml_file, int xml_line) {
     auto fail = [&](const std::string& why) {
-        throw InputError(xml_file, xml_line, "drawfilestl", "STL file '" + file + "' " + why);
+        throw InputError(xml_file, xml_line, "drawfilestl", "STL file '" + shown(file) + "' " + why);
     };
-    if (!std::filesystem::is_regular_file(file)) fail("does not exist or is not a file");
+    // The error_code form: a name the system refuses (too long, ...) is the same answer,
+    // not a std::filesystem_error.
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(file, ec)) fail("does not exist or is not a file");
     std::vector<Point> points;
     std::vector<std::array<std::size_t, 3>> tris;
     if (!CGAL::IO::read_STL(file, points, tris, CGAL::parameters::verbose(false)) || tris.empty())

@@ -410,3 +410,18 @@ TEST(GencaseErrors, SigtermWhileWritingLeavesNoStagingFolder) {
     }
     EXPECT_TRUE(hit) << "gencase never showed its staging folder";
 }
+
+// Found by the xml fuzz target (surge_fuzz xml, seed 2024): an STL file name the system
+// refuses (longer than NAME_MAX) threw std::filesystem_error out of gencase instead of
+// the one-line error of a missing STL; the name is quoted cut (item 11).
+TEST(GencaseErrors, AnStlNameTheSystemRefusesIsAMissingFile) {
+    TempDir d;
+    const std::string stl = "                    <setmkbound mk=\"1\" />\n                    <drawfilestl file=\"" +
+                            std::string(5000, 'x') + "cube.stl\" />";
+    const std::string xml = small_case("0.02", kWalls + "\n" + stl + "\n" + kFluid);
+    const auto o = run_case(d, xml);
+    expect_error(o, (d / "case_Def.xml").string(), line_of(xml, "<drawfilestl"), "drawfilestl",
+                 "does not exist or is not a file");
+    EXPECT_NE(o.out.find("(5008 characters)"), std::string::npos) << o.out.substr(0, 400);
+    EXPECT_LT(o.out.size(), 400u) << o.out.substr(0, 400);
+}
