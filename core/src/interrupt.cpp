@@ -13,10 +13,8 @@ namespace surge {
 namespace {
 std::atomic<int> g_critical{0};
 std::atomic<int> g_pending{0};
-struct sigaction g_old_int {}, g_old_term {};
+SavedStopHandlers g_saved;
 static_assert(std::atomic<int>::is_always_lock_free, "signal flags must be lock-free");
-
-const char* name_of(int sig) { return sig == SIGINT ? "SIGINT" : sig == SIGTERM ? "SIGTERM" : "a signal"; }
 
 // Only async-signal-safe calls: atomics, write(2), _exit(2).
 extern "C" void on_signal(int sig) {
@@ -24,7 +22,7 @@ extern "C" void on_signal(int sig) {
         g_pending.store(sig);
         return;
     }
-    const char* n = name_of(sig);
+    const char* n = signal_name(sig);
     const char a[] = "surge: interrupted by ", b[] = " (nothing was written)\n";
     [[maybe_unused]] ssize_t w = ::write(2, a, sizeof a - 1);
     w = ::write(2, n, std::strlen(n));
@@ -33,27 +31,43 @@ extern "C" void on_signal(int sig) {
 }
 }  // namespace
 
-InterruptGuard::InterruptGuard() {
-    g_pending.store(0);
-    struct sigaction sa {};
-    sa.sa_handler = on_signal;
-    sigemptyset(&sa.sa_mask);
-    sa.sa_flags = SA_RESTART;
-    sigaction(SIGINT, &sa, &g_old_int);
-    sigaction(SIGTERM, &sa, &g_old_term);
+const char* signal_name(int signum) {
+    switch (signum) {
+        case SIGINT: return "SIGINT";
+        case SIGTERM: return "SIGTERM";
+        default: return "signal";
+    }
 }
 
-InterruptGuard::~InterruptGuard() {
-    sigaction(SIGINT, &g_old_int, nullptr);
-    sigaction(SIGTERM, &g_old_term, nullptr);
+SavedStopHandlers install_stop_handlers(void (*handler)(int)) {
+    SavedStopHandlers saved;
+    struct sigaction sa {};
+    sa.sa_handler = handler;
+    sigemptyset(&sa.sa_mask);
+    sa.sa_flags = SA_RESTART;
+    sigaction(SIGINT, &sa, &saved.on_int);
+    sigaction(SIGTERM, &sa, &saved.on_term);
+    return saved;
 }
+
+void restore_stop_handlers(const SavedStopHandlers& saved) {
+    sigaction(SIGINT, &saved.on_int, nullptr);
+    sigaction(SIGTERM, &saved.on_term, nullptr);
+}
+
+InterruptGuard::InterruptGuard() {
+    g_pending.store(0);
+    g_saved = install_stop_handlers(on_signal);
+}
+
+InterruptGuard::~InterruptGuard() { restore_stop_handlers(g_saved); }
 
 InterruptGuard::Critical::Critical() { g_critical.fetch_add(1); }
 InterruptGuard::Critical::~Critical() { g_critical.fetch_sub(1); }
 
 void InterruptGuard::check(const char* left) {
     const int sig = g_pending.exchange(0);
-    if (sig) throw InterruptedError(std::string("interrupted by ") + name_of(sig) + "; " + left, sig);
+    if (sig) throw InterruptedError(std::string("interrupted by ") + signal_name(sig) + "; " + left, sig);
 }
 
 }  // namespace surge

@@ -6,7 +6,22 @@
 // temporary folder may then remain (docs/running.md).
 #pragma once
 
+#include <csignal>
+
 namespace surge {
+
+// "SIGINT", "SIGTERM" or "signal".
+const char* signal_name(int signum);
+
+// SIGINT and SIGTERM sent to `handler` (SA_RESTART: a signal during a file write must not
+// fail the write) until restore_stop_handlers() puts the previous ones back. Shared by the
+// guard below and the run loop's StopSignals (solver/signals.hpp).
+struct SavedStopHandlers {
+    struct sigaction on_int {};
+    struct sigaction on_term {};
+};
+SavedStopHandlers install_stop_handlers(void (*handler)(int));
+void restore_stop_handlers(const SavedStopHandlers& saved);
 
 class InterruptGuard {
 public:

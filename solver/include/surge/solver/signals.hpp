@@ -2,7 +2,7 @@
 // the run loop polls it after each step, then checkpoints and exits.
 #pragma once
 
-#include <csignal>
+#include "surge/core/interrupt.hpp"   // signal_name, the handlers' install and restore
 
 namespace surge::solver {
 
@@ -21,10 +21,7 @@ public:
     static void request(int signum);
 
 private:
-    struct sigaction old_int_ {};
-    struct sigaction old_term_ {};
+    SavedStopHandlers saved_;
 };
-
-const char* signal_name(int signum);
 
 }  // namespace surge::solver
