@@ -2,6 +2,7 @@
 
 #include "surge/core/case_model.hpp"
 #include "surge/core/errors.hpp"
+#include "surge/core/h5_checksum.hpp"
 #include "surge/core/staging.hpp"
 
 #include <zlib.h>
@@ -134,6 +135,10 @@ void check_file(const std::string& path, std::vector<unsigned char>* image) {
 
 void verify_checksum(const std::string& path) { check_file(path, nullptr); }
 
+std::string checksum_header(const unsigned char* body, std::size_t size) {
+    return header_text(crc_of(body, size), static_cast<unsigned long long>(size));
+}
+
 File File::create(const std::string& path) {
     silence_hdf5();
     Handle fcpl(H5Pcreate(H5P_FILE_CREATE), H5Pclose);
@@ -174,7 +179,7 @@ void File::save() {
     unsigned char* image = file.data() + kHeaderBytes;
     if (H5Fget_file_image(id(), image, static_cast<std::size_t>(n)) != n)
         fail(path_, "cannot finish the file (in memory)");
-    const std::string head = header_text(crc_of(image, static_cast<std::size_t>(n)), static_cast<unsigned long long>(n));
+    const std::string head = checksum_header(image, static_cast<std::size_t>(n));
     std::memcpy(file.data(), head.data(), head.size());
     write_file_atomic(path_, file.data(), file.size());
 }

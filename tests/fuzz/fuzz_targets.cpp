@@ -2,6 +2,8 @@
 
 #include "surge/core/case_file.hpp"
 #include "surge/core/errors.hpp"
+#include "surge/core/h5.hpp"
+#include "surge/core/h5_checksum.hpp"
 #include "surge/gencase/gencase.hpp"
 #include "surge/gencase/shape.hpp"
 #include "surge/post/parts.hpp"
@@ -195,6 +197,18 @@ std::vector<fs::path> seed_checkpoint_h5(const fs::path& dir) {
     fs::remove_all(c);
     return {dir / "checkpoint.h5"};
 }
+// --- the same readers behind a valid checksum ---
+// A mutated file almost always fails the checksum, so HDF5 and the code reading its
+// datasets would never see it: the sealed targets give the mutated body a fresh header.
+template <void (*Read)(const std::uint8_t*, std::size_t)>
+void run_sealed(const std::uint8_t* data, std::size_t size) {
+    if (size <= h5::kHeaderBytes) return Read(data, size);
+    std::string file(h5::kHeaderBytes, '\0');
+    const std::string head = h5::checksum_header(data + h5::kHeaderBytes, size - h5::kHeaderBytes);
+    file.replace(0, head.size(), head);
+    file.append(reinterpret_cast<const char*>(data) + h5::kHeaderBytes, size - h5::kHeaderBytes);
+    Read(reinterpret_cast<const std::uint8_t*>(file.data()), file.size());
+}
 }  // namespace
 
 const std::vector<Target>& targets() {
@@ -203,6 +217,9 @@ const std::vector<Target>& targets() {
         {"case_h5", run_case_h5, seed_case_h5},
         {"part_h5", run_part_h5, seed_part_h5},
         {"checkpoint_h5", run_checkpoint_h5, seed_checkpoint_h5},
+        {"case_h5_sealed", run_sealed<run_case_h5>, seed_case_h5},
+        {"part_h5_sealed", run_sealed<run_part_h5>, seed_part_h5},
+        {"checkpoint_h5_sealed", run_sealed<run_checkpoint_h5>, seed_checkpoint_h5},
     };
     return t;
 }
