@@ -135,6 +135,18 @@ void expect_all_whole(const fs::path& out, const std::string& where) {
     }
 }
 
+// The checkpoints of two runs hold the same solver state (their bytes differ only by the
+// wall seconds they record): what a further --restart would continue from.
+void expect_same_state(const fs::path& a, const fs::path& b) {
+    const h5::File fa = h5::File::open_read(a.string()), fb = h5::File::open_read(b.string());
+    EXPECT_EQ(fa.attr_double("/", "time"), fb.attr_double("/", "time"));
+    EXPECT_EQ(fa.attr_int("/", "step"), fb.attr_int("/", "step"));
+    for (const char* d : {"/sim/pos", "/sim/vel"}) EXPECT_TRUE(fa.read<double>(d, 2) == fb.read<double>(d, 2)) << d;
+    for (const char* d : {"/sim/scalars", "/sim/floating"}) EXPECT_TRUE(fa.read<double>(d) == fb.read<double>(d)) << d;
+    EXPECT_TRUE(fa.read<float>("/sim/rho") == fb.read<float>("/sim/rho"));
+    EXPECT_TRUE(fa.read<std::uint64_t>("/sim/counters") == fb.read<std::uint64_t>("/sim/counters"));
+}
+
 }  // namespace
 
 TEST(DiskFull, AtSevenSizesNoSignalWholeFilesAndAnIdenticalRestart) {
@@ -182,7 +194,7 @@ TEST(DiskFull, AtSevenSizesNoSignalWholeFilesAndAnIdenticalRestart) {
         expect_all_whole(c / "out", where + ", restarted");
         for (const auto& e : fs::directory_iterator(ref_out)) {
             const std::string n = e.path().filename().string();
-            if (n == "run.log" || n == "run_summary.json" || n == "checkpoint.h5") continue;   // wall times
+            if (n == "run.log" || n == "run_summary.json" || n == "checkpoint.h5") continue;   // wall times (the state: below)
             if (e.is_directory()) {
                 for (const auto& f : fs::directory_iterator(e.path()))
                     EXPECT_TRUE(test::read_file(f.path()) == test::read_file(c / "out" / n / f.path().filename())) << n << "/" << f.path().filename();
@@ -190,6 +202,7 @@ TEST(DiskFull, AtSevenSizesNoSignalWholeFilesAndAnIdenticalRestart) {
             }
             EXPECT_TRUE(test::read_file(e.path()) == test::read_file(c / "out" / n)) << n << " differs from the uninterrupted run";
         }
+        expect_same_state(ref_out / "checkpoint.h5", c / "out" / "checkpoint.h5");
     }
     EXPECT_EQ(run_full, 7) << "every size must fill up during the run (choose the case so)";
     // Smaller still, gencase itself runs out of space (case.h5 or the preview): exit 3 and

@@ -293,7 +293,8 @@ TEST(RunCli, ASecondRunOnTheSameCaseIsRefusedWhileTheFirstRuns) {
         << second.output;
     EXPECT_EQ(std::count(second.output.begin(), second.output.end(), '\n'), 1) << second.output;
     EXPECT_FALSE(fs::exists(c / "out.old-1")) << "the running output was moved aside";
-    const auto restart = test::run_surge("run " + q(c) + " --restart --no-vtk");
+    // (--tmax: without the lock, as at 89becb8, the restart would run on to TimeMax 100.)
+    const auto restart = test::run_surge("run " + q(c) + " --restart --no-vtk --tmax 0.02");
     EXPECT_EQ(restart.exit_code, 4) << restart.output;
     const auto vtk = test::run_surge("post vtk " + q(c));   // writes into CASEDIR/post/vtk
     EXPECT_EQ(vtk.exit_code, 4) << vtk.output;
