@@ -422,6 +422,8 @@ TEST(GencaseErrors, AnStlNameTheSystemRefusesIsAMissingFile) {
     const auto o = run_case(d, xml);
     expect_error(o, (d / "case_Def.xml").string(), line_of(xml, "<drawfilestl"), "drawfilestl",
                  "does not exist or is not a file");
-    EXPECT_NE(o.out.find("(5008 characters)"), std::string::npos) << o.out.substr(0, 400);
+    EXPECT_NE(o.out.find("xxx... (" + std::to_string((d / "x").string().size() - 1 + 5008) + " characters)"),
+              std::string::npos)
+        << o.out.substr(0, 400);
     EXPECT_LT(o.out.size(), 400u) << o.out.substr(0, 400);
 }
