@@ -13,6 +13,10 @@
 # SURGE_DEMO_TMAX (simulated seconds, default 2.5). The output folder must lie outside the
 # repository (or in a folder git ignores); nothing else is written inside it but the build.
 set -euo pipefail
+# OpenMP threads sleep at barriers instead of spinning (unless the caller chose): the
+# tests run two at a time on two cores, and a spinning thread then holds the core its
+# partner needs (docs/running.md, threads on a busy machine).
+export OMP_WAIT_POLICY="${OMP_WAIT_POLICY:-PASSIVE}"
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${SURGE_BUILD_DIR:-$root/build}"
 out="${1:-${SURGE_DEMO_DIR:-${TMPDIR:-/tmp}/surge-demo}}"
