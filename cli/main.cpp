@@ -56,11 +56,11 @@ int main(int argc, char** argv) {
     surge::solver::add_command(app);
     surge::post::add_commands(app);
     surge::campaign::add_command(app);
+    surge::campaign::add_place_command(app);
     if (const std::string bad = unknown_subcommand(app, argc, argv); !bad.empty()) {
         std::cerr << "surge: error: " << bad << "\n";
         return ec::kUsage;
     }
-    surge::campaign::add_place_command(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::RuntimeError& e) {
