@@ -14,16 +14,4 @@
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 root="$(dirname "$here")"
-build="${1:-$root/build}"
-tmax="${2:-0.05}"
-surge="$build/cli/surge"
-[ -x "$surge" ] || surge="$(command -v surge || true)"
-[ -x "$surge" ] || { echo "dambreak2d.sh: no surge executable in $build/cli (build it first)" >&2; exit 2; }
-work="$(mktemp -d)"
-trap 'rm -rf "$work"' EXIT
-"$surge" gencase "$root/examples/dambreak2d.xml" "$work/case" --quiet
-for threads in 2 1; do
-    rm -rf "$work/case/out"
-    "$surge" run "$work/case" --threads "$threads" --tmax "$tmax" --tout "$tmax" --no-vtk >/dev/null
-    python3 "$here/summary_line.py" "$work/case/out/run_summary.json" "threads $threads: "
-done
+exec "$here/run_case.sh" dambreak2d.sh "$root/examples/dambreak2d.xml" "${1:-$root/build}" "${2:-0.05}"
