@@ -41,6 +41,7 @@ void read_parameters(CaseXml& x, const Elem* e, CaseModel& m) {
     Parameters& p = m.parameters;
     at_most_once(x.ctx, e, {"simulationdomain"});
     std::map<std::string, int> seen;   // key -> line of its first <parameter>
+    const Elem* riemann = nullptr;     // the RiemannSolver parameter, checked against the others
     for_children(x.ctx, e, {"parameter", "simulationdomain"}, [&](const Elem* k) {
         if (std::string(k->Name()) == "simulationdomain") {
             x.has_simdomain = true;
@@ -100,6 +101,7 @@ void read_parameters(CaseXml& x, const Elem* e, CaseModel& m) {
         else if (key == "Shifting") p.shifting = integer();
         else if (key == "ShiftCoef") p.shift_coef = num();
         else if (key == "ShiftTFS") p.shift_tfs = num();
+        else if (key == "RiemannSolver") { p.riemann_solver = integer(); riemann = k; }
         else if (key == "RigidAlgorithm") p.rigid_algorithm = integer();
         else if (key == "FtPause") p.ft_pause = num();
         else if (key == "FtWallPressure") p.ft_wall_pressure = integer();
@@ -132,6 +134,7 @@ void read_parameters(CaseXml& x, const Elem* e, CaseModel& m) {
             check(p.shift_tfs >= 0 && p.shift_tfs < m.dim,
                   m.dim == 2 ? "in [0, 2): 0 for no free-surface treatment, typically 1.5 in 2-D"
                              : "in [0, 3): 0 for no free-surface treatment, typically 2.75 in 3-D");
+        if (key == "RiemannSolver") check(p.riemann_solver >= 0 && p.riemann_solver <= 2, "0 (off), 1 (Riemann momentum dissipation of Zhang, Hu & Adams 2017) or 2 (also their density dissipation)");
         if (key == "FtWallPressure") check(p.ft_wall_pressure == 0 || p.ft_wall_pressure == 1, "0 (fluid pressure only) or 1 (water pressure where a body meets a wall)");
         if (key == "Boundary") check(p.boundary == 1 || p.boundary == 2, "1 (DBC) or 2 (mDBC)");
         if (key == "TimeMax") check(p.time_max > 0, "positive");
@@ -146,6 +149,11 @@ void read_parameters(CaseXml& x, const Elem* e, CaseModel& m) {
         if (key == "RhopOutMax") check(p.rhop_out_max > 0, "positive");
         if (key == "PartsOutMax") check(p.parts_out_max >= 0 && p.parts_out_max <= 1, "in [0, 1] (a fraction of the fluid)");
     });
+    // The Riemann scheme brings its own dissipation in place of these two (docs/solver.md).
+    if (riemann && p.riemann_solver != 0 && p.visco_treatment == 1)
+        fail(x.ctx, riemann, "parameter RiemannSolver " + std::to_string(p.riemann_solver) + " replaces the artificial viscosity: set ViscoTreatment 3 (laminar) or 2 (laminar+SPS), Visco the kinematic viscosity (expected ViscoTreatment 2 or 3, found 1)");
+    if (riemann && p.riemann_solver == 2 && p.density_dt != 0)
+        fail(x.ctx, riemann, "parameter RiemannSolver 2 has its own density dissipation in place of DensityDT (expected DensityDT 0, found " + std::to_string(p.density_dt) + ")");
 }
 
 void read_piston_solitary(CaseXml& x, const Elem* e, CaseModel& m) {

@@ -217,7 +217,7 @@ const Rule& case_rules() {
 // Parameter keys by what their value is (execution/parameters, as read_execution.cpp).
 const std::set<std::string> kParamNone = {"StepAlgorithm", "VerletSteps", "Kernel", "ViscoTreatment",
                                           "ViscoBoundFactor", "DensityDT", "DensityDTvalue", "Boundary",
-                                          "SlipMode", "NoPenetration", "Shifting", "ShiftCoef", "ShiftTFS", "RigidAlgorithm", "FtWallPressure", "CoefDtMin",
+                                          "SlipMode", "NoPenetration", "Shifting", "ShiftCoef", "ShiftTFS", "RiemannSolver", "RigidAlgorithm", "FtWallPressure", "CoefDtMin",
                                           "RhopOutMin", "RhopOutMax", "PartsOutMax",
                                           "XYPeriodic", "XZPeriodic", "YZPeriodic"};
 // Periodic increments: the shift a particle takes when it crosses (a length).

@@ -77,6 +77,7 @@ std::vector<Rule> make_rules() {
         {"execution/special/chrono/schemescale", Use::Ignored, "scale of Chrono's scheme output; no effect in Surge"},
         {"execution/special/wavepaddles/piston_solitary/savemotion", Use::Ignored, "DualSPHysics' motion output; no effect in Surge"},
         {"execution/special/surge", Use::Used, "Surge-only settings (none yet)"},
+        {"execution/parameters/parameter[RiemannSolver]", Use::Used, "Surge's own parameter, not DualSPHysics': 1 and 2 select the low-dissipation Riemann scheme (docs/solver.md)"},
         {"execution/parameters/parameter[SavePosDouble]", Use::Ignored, "output setting: no effect on Surge's results"},
         {"execution/parameters/parameter[PosDouble]", Use::Ignored, "Surge always keeps positions in double"},
         {"execution/parameters/parameter[WrnPartsOut]", Use::Ignored, "output setting: no effect on Surge's results"},

@@ -232,3 +232,26 @@ TEST(GencaseReader, SlipModeAndNoPenetrationAreReadAndChecked) {
         {R"(<parameter key="NoPenetration" value="1" />)", "NoPenetration 1 (DualSPHysics' penetration control) is not supported"}};
     expect_parameter_errors(bad);
 }
+
+// RiemannSolver (Surge's own parameter, docs/solver.md): 0 by default; 1 and 2 with a
+// physical viscosity (ViscoTreatment 2 or 3), 2 also with DensityDT 0. With the artificial
+// viscosity, or 2 with a DensityDT, whose roles its dissipation takes, it is refused on
+// its own line.
+TEST(GencaseReader, RiemannSolverIsReadAndChecked) {
+    surge::test::TempDir d;
+    EXPECT_EQ(gen(d, tank("", "")).parameters.riemann_solver, 0);
+    surge::test::TempDir d1;
+    const auto m = gen(d1, tank("", R"(<parameters><parameter key="ViscoTreatment" value="3" />
+        <parameter key="Visco" value="1e-6" /><parameter key="RiemannSolver" value="1" /></parameters>)"));
+    EXPECT_EQ(m.parameters.riemann_solver, 1);
+    surge::test::TempDir d2;
+    const auto m2 = gen(d2, tank("", R"(<parameters><parameter key="ViscoTreatment" value="2" />
+        <parameter key="DensityDT" value="3" /><parameter key="RiemannSolver" value="1" /></parameters>)"));
+    EXPECT_EQ(m2.parameters.density_dt, 3);
+    const std::pair<const char*, const char*> bad[] = {
+        {R"(<parameter key="RiemannSolver" value="3" />)", "parameter RiemannSolver must be 0 (off), 1"},
+        {R"(<parameter key="RiemannSolver" value="1" />)", "RiemannSolver 1 replaces the artificial viscosity"},
+        {R"(<parameter key="ViscoTreatment" value="2" /><parameter key="DensityDT" value="3" />
+            <parameter key="RiemannSolver" value="2" />)", "expected DensityDT 0, found 3"}};
+    expect_parameter_errors(bad);
+}

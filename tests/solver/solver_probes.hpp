@@ -92,12 +92,17 @@ inline void apply(const ShiftSetting& s, CaseModel& m) {
     m.parameters.shift_tfs = s.tfs;
 }
 
+// A change of the case's scheme parameters made before the run (nullptr: none).
+using SchemeChange = void (*)(CaseModel&);
+
 // `visco`: artificial viscosity alpha (the tank's only free numerical parameter here).
 inline StillTankResult run_still_tank(double width, double dp, int boundary, double t_end,
-                                      double visco = 0.01, ShiftSetting shift = {}) {
+                                      double visco = 0.01, ShiftSetting shift = {},
+                                      SchemeChange scheme = nullptr) {
     CaseModel m = still_tank_2d(width, width, dp, boundary);
     m.parameters.visco = visco;
     apply(shift, m);
+    if (scheme) scheme(m);
     auto sim = solver::Simulation::create(m);
     StillTankResult r;
     r.fluid_initial = fluid_count(sim->snapshot());
@@ -135,9 +140,11 @@ inline const double kKoT[7] = {0.381, 0.769, 1.153, 1.537, 1.935, 2.323, 2.719};
 inline const double kKoZ[7] = {1.111, 1.252, 1.505, 1.892, 2.241, 2.615, 3.003};
 
 inline DamBreakResult run_dam_break(double column, double tank_length, double tank_height,
-                                    double dp, ShiftSetting shift = {}) {
+                                    double dp, ShiftSetting shift = {},
+                                    SchemeChange scheme = nullptr) {
     CaseModel m = dam_break_2d(column, tank_length, tank_height, dp);
     apply(shift, m);
+    if (scheme) scheme(m);
     auto sim = solver::Simulation::create(m);
     const double g = m.constants.gravity.norm(), tref = std::sqrt(column / (2 * g));
     DamBreakResult r;

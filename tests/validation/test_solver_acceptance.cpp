@@ -74,3 +74,40 @@ TEST(SolverValidation, DamBreakFrontUnchangedByShifting) {
     for (int i = 0; i < 6; ++i)
         EXPECT_NEAR(on.front[i] / test::kDamDualSph[i], 1.0, 0.05) << "T=" << 0.5 * (i + 1);
 }
+
+// The Riemann scheme (RiemannSolver 1, issue 14 point 3; docs/solver.md) with the water's
+// laminar viscosity in place of the artificial one, and the case's DensityDT: the still
+// tank and the dam break of the tests above, with their tolerances.
+namespace {
+void riemann_laminar(CaseModel& m) {
+    m.parameters.riemann_solver = 1;
+    m.parameters.visco_treatment = 3;
+    m.parameters.visco = 1e-6;
+}
+}  // namespace
+
+TEST(SolverValidation, StillTankMdbcRiemann) {
+    const auto r = test::run_still_tank(1.0, 0.01, 2, 2.0, 0.05, {}, riemann_laminar);
+    std::printf("still tank mDBC Riemann dp=0.01: p errors %+.4f %+.4f %+.4f, surface %+.5f m, "
+                "vmax/sqrt(gH) %.4f, steps %llu\n",
+                r.p_err[0], r.p_err[1], r.p_err[2], r.surface_shift, r.vmax_ratio,
+                (unsigned long long)r.steps);
+    for (double e : r.p_err) EXPECT_LT(std::fabs(e), 0.02);
+    EXPECT_LT(std::fabs(r.surface_shift), 0.01 / 2);
+    EXPECT_LT(r.vmax_ratio, 0.01);
+    EXPECT_EQ(r.excluded, 0u);
+    EXPECT_EQ(r.mass_final, r.mass_initial);
+}
+
+TEST(SolverValidation, DamBreakFrontRiemann) {
+    const auto r = test::run_dam_break(0.25, 2.0, 0.75, 0.005, {}, riemann_laminar);
+    for (int i = 0; i < 6; ++i) {
+        const double T = 0.5 * (i + 1);
+        std::printf("dam break Riemann L/dp=50: T=%.1f Z/L=%.3f DualSPHysics %.2f (%+.1f%%)\n", T,
+                    r.front[i], test::kDamDualSph[i], 100 * (r.front[i] / test::kDamDualSph[i] - 1));
+        EXPECT_NEAR(r.front[i] / test::kDamDualSph[i], 1.0, 0.05) << "T=" << T;
+    }
+    EXPECT_EQ(r.mass_final, r.mass_initial);
+    EXPECT_EQ(r.excluded, 0u);
+    EXPECT_EQ(r.through_wall, 0u);
+}

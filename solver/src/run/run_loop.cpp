@@ -284,6 +284,11 @@ void Session::log_settings() {
       << c.cflnumber << ", DtFixed " << p.dt_fixed << ", CoefDtMin " << p.coef_dt_min
       << ", RhopOut [" << p.rhop_out_min << ", " << p.rhop_out_max << "], PartsOutMax "
       << p.parts_out_max;
+    if (p.riemann_solver != 0)
+        s << "\n  RiemannSolver " << p.riemann_solver
+          << ": the low-dissipation Riemann momentum dissipation (Zhang, Hu & Adams 2017) in place of "
+             "the artificial viscosity"
+          << (p.riemann_solver == 2 ? ", and their density dissipation in place of DensityDT" : "");
     log_->line(s.str());
 }
 

@@ -86,6 +86,14 @@ Wcsph<D>::Wcsph(const CaseModel& model) {
         throw RunError("execution/parameters DensityDT=" + std::to_string(par.density_dt) +
                        " (expected 0..3)");
     ph_.ddt = par.density_dt;
+    // RiemannSolver (schemes/registry.hpp): the case check refuses these on their line.
+    const std::string riemann = "execution/parameters RiemannSolver=" + std::to_string(par.riemann_solver);
+    if (par.riemann_solver < 0 || par.riemann_solver > 2) throw RunError(riemann + " (expected 0, 1 or 2)");
+    if (par.riemann_solver != 0 && par.visco_treatment == 1)
+        throw RunError(riemann + " needs ViscoTreatment 2 or 3 (found 1)");
+    if (par.riemann_solver == 2 && par.density_dt != 0)
+        throw RunError(riemann + " needs DensityDT 0 (found " + std::to_string(par.density_dt) + ")");
+    ph_.riemann = par.riemann_solver;
     ph_.ddt_coef = float(2 * par.density_dt_value * h * c0);
     ph_.ddt_gz = float(cst.rhop0 * g / b);
     ph_.inv_gamma = float(1 / cst.gamma);

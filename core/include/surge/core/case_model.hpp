@@ -92,6 +92,7 @@ struct Parameters {
     int shifting = 0;           // 0 none, 1 ignore boundary, 2 ignore fixed, 3 full (terms/shifting.hpp)
     double shift_coef = -2;     // ShiftCoef: A in dr = A h |v| dt grad C
     double shift_tfs = 0;       // ShiftTFS: free-surface threshold on div r (0: not applied)
+    int riemann_solver = 0;     // RiemannSolver (Surge): 0 off, 1 Zhang, Hu & Adams 2017 (schemes/riemann_scheme.hpp)
     int rigid_algorithm = 1;    // 1 SPH, 2 DEM, 3 with contact (ODE here)
     double ft_pause = 0;
     int ft_wall_pressure = 1;   // 1: water pressure where a body meets a wall (wall_pressure.hpp), 0: fluid only

@@ -101,8 +101,9 @@ template <int D, class Kernel, class Nb, class Terms>
             float r2 = q.dx[0] * q.dx[0];
             for (int k = 1; k < D; ++k) r2 += q.dx[k] * q.dx[k];
             q.r2 = r2;
+            q.r = std::sqrt(r2);
             q.in = (j < nvalid) & (r2 < s2) & (r2 >= 1e-18f);
-            q.fac = kl.fac_inside(std::sqrt(r2));
+            q.fac = kl.fac_inside(q.r);
             q.dv[0] = VA0 - v0[j];
             q.dv[1] = VA1 - v1[j];
             if constexpr (D == 3) q.dv[2] = VA2 - v2[j];

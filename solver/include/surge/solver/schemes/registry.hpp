@@ -7,9 +7,16 @@
 //   DensityDT      0  none, 1 Molteni & Colagrossi 2009, 2 and 3 Fourtakas et al. 2019
 //   Shifting       0  none, 1–3 ParticleShifting (Lind et al. 2012; the mode picks the walls
 //                     that cancel it at run time)
+//   RiemannSolver  0  the WCSPH scheme above (DualSPHysics)
+//                  1  RiemannScheme (after Zhang, Hu & Adams 2017): the Riemann momentum
+//                     dissipation in place of the artificial viscosity, with ViscoTreatment
+//                     2 or 3 and any DensityDT
+//                  2  the same with the Riemann density dissipation (RiemannDensityDissipation)
+//                     in place of DensityDT (which must be 0)
 //   Kernel         1  cubic spline, 2 Wendland C2
 #pragma once
 
+#include "surge/solver/schemes/riemann_scheme.hpp"
 #include "surge/solver/schemes/type_list.hpp"
 #include "surge/solver/schemes/wcsph_scheme.hpp"
 #include "surge/solver/sph/kernels.hpp"
@@ -19,7 +26,11 @@
 #include "surge/solver/terms/laminar_sps_viscosity.hpp"
 #include "surge/solver/terms/laminar_viscosity.hpp"
 #include "surge/solver/terms/no_density_diffusion.hpp"
+#include "surge/solver/terms/riemann_density.hpp"
 #include "surge/solver/terms/shifting.hpp"
+
+#include <stdexcept>
+#include <type_traits>
 
 namespace surge::solver {
 
@@ -46,6 +57,22 @@ template <int D, class Fn>
 void with_scheme(const Physics<D>& ph, Fn&& fn) {
     select_viscosity(ViscosityModels{}, ph, [&](auto visc) {
         using Visc = decltype(visc);
+        if (ph.riemann) {
+            // The Riemann dissipation replaces the artificial viscosity (the case check
+            // refuses ViscoTreatment 1 with it), so that pairing is never instantiated.
+            if constexpr (!std::is_same_v<Visc, ArtificialViscosity>) {
+                auto with_diffusion = [&](auto diff) {
+                    using Diff = decltype(diff);
+                    if (ph.shifting == 0) fn(RiemannScheme<Visc, Diff>{});
+                    else fn(RiemannScheme<Visc, Diff, ParticleShifting>{});
+                };
+                if (ph.riemann == 2) with_diffusion(RiemannDensityDissipation{});
+                else select_first(DiffusionModels{}, "density diffusion", with_diffusion, ph);
+            } else {
+                throw std::invalid_argument("RiemannSolver 1 needs ViscoTreatment 2 or 3");
+            }
+            return;
+        }
         select_first(DiffusionModels{}, "density diffusion", [&](auto diff) {
             using Diff = decltype(diff);
             if (ph.shifting == 0) fn(WcsphScheme<Visc, Diff>{});

@@ -26,6 +26,7 @@ struct Physics {
     float inv_gamma = 1.f / 7;
     bool ddt_series = false;   // (1+x)^(1/gamma) by its Taylor series (|x| small, exact in float)
     int shifting = 0;          // Shifting 0 none, 1 ignore boundary, 2 ignore fixed, 3 full
+    int riemann = 0;           // RiemannSolver 0 off, 1 and 2 the Riemann scheme (schemes/riemann_scheme.hpp)
     VecN<D, float> gravity{};
     TaitEos eos;
 

@@ -59,6 +59,7 @@ struct Pair {
     float dx[D];       // r_ab = r_a − r_b
     float dv[D];       // v_ab = v_a − v_b
     float r2;          // |r_ab|²
+    float r;           // |r_ab|
     float fac;         // F = (dW/dr)/r, so ∇_a W_ab = F r_ab
     float vr;          // v_ab·r_ab
     float inv_r2eta;   // 1/(|r_ab|² + η²), η² = 0.01 h²

@@ -29,6 +29,7 @@ struct Term {
     struct Params {
         template <int D>
         static Params make(const Physics<D>&) { return {}; }
+        Params wall_side() const { return *this; }   // as a wall particle feels the fluid
     };
     template <int D>
     struct Sums {};
