@@ -39,7 +39,8 @@ solver::Snapshot run_steps(const CaseModel& m, int threads, int steps) {
 
 // A coarse dam break that is violent within a few hundred steps (walls, splashing),
 // once with DBC and once with mDBC + Verlet + cubic spline + Molteni diffusion, so every
-// branch of the interaction runs; variants 3 and 4 shift particles.
+// branch of the interaction runs; variants 4 and 5 shift particles, 6 and 7 run the Riemann
+// scheme.
 CaseModel case_variant(int v) {
     // dp 0.004: ~2,700 particles, above the size where the solver starts using threads.
     CaseModel m = test::dam_break_2d(0.1, 0.4, 0.3, 0.004);
@@ -64,6 +65,17 @@ CaseModel case_variant(int v) {
     } else if (v == 5) {   // particle shifting, Verlet, ignoring fixed walls
         m.parameters.shifting = 2;
         m.parameters.step_algorithm = 1;
+    } else if (v == 6) {   // the Riemann scheme with DensityDT 3, mDBC
+        m.parameters.riemann_solver = 1;
+        m.parameters.visco_treatment = 3;
+        m.parameters.visco = 1e-6;
+        m.parameters.boundary = 2;
+    } else if (v == 7) {   // the Riemann scheme with its own density dissipation, shifting
+        m.parameters.riemann_solver = 2;
+        m.parameters.visco_treatment = 3;
+        m.parameters.visco = 1e-6;
+        m.parameters.density_dt = 0;
+        m.parameters.shifting = 3;
     }
     return m;
 }
@@ -71,7 +83,7 @@ CaseModel case_variant(int v) {
 }  // namespace
 
 TEST(SimulationIdentity, OneAndTwoThreadsBitIdentical) {
-    for (int v = 0; v < 6; ++v) {
+    for (int v = 0; v < 8; ++v) {
         const CaseModel m = case_variant(v);
         const auto a = run_steps(m, 1, 200), b = run_steps(m, 2, 200);
         ASSERT_GT(a.time, 0);
@@ -88,13 +100,22 @@ TEST(SimulationIdentity, ShiftingOffIsThePlainRunAndOnMovesParticles) {
     off.parameters.shift_tfs = 1.5;
     const auto a = run_steps(plain, 2, 150), b = run_steps(off, 2, 150);
     expect_identical(a, b);
-    const auto c = run_steps(case_variant(3), 2, 150);
+    const auto c = run_steps(case_variant(4), 2, 150);
     EXPECT_FALSE(same_bits(a.pos, c.pos));
+}
+
+// RiemannSolver 1 changes the run it is added to (the laminar case of variant 6 without it).
+TEST(SimulationIdentity, RiemannSolverChangesTheRun) {
+    CaseModel laminar = case_variant(6);
+    laminar.parameters.riemann_solver = 0;
+    const auto a = run_steps(laminar, 2, 150), b = run_steps(case_variant(6), 2, 150);
+    EXPECT_FALSE(same_bits(a.pos, b.pos));
+    EXPECT_FALSE(same_bits(a.vel, b.vel));
 }
 
 TEST(SimulationIdentity, RestartFromSavedStateBitIdentical) {
     test::TempDir tmp;
-    for (int v : {0, 1, 3}) {
+    for (int v : {0, 1, 3, 6}) {
         const CaseModel m = case_variant(v);
         auto full = solver::Simulation::create(m);
         for (int i = 0; i < 300; ++i) full->advance();
