@@ -3,11 +3,13 @@
 #pragma once
 
 #include "solver_probes.hpp"
+#include "validation_checks.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
+#include <string>
 
 namespace surge::test {
 
@@ -19,14 +21,10 @@ inline const ShiftSetting kShiftFull{3, 1.5};
 // particles, it never adds or removes one, so count and fluid mass are those of the start.
 inline void expect_still_with_shifting(const StillTankResult& r, const char* label,
                                        double p_tol, double surface_tol, double v_tol) {
-    std::printf("still tank %s, Shifting 3 TFS 1.5: p errors %+.4f %+.4f %+.4f, surface "
-                "%+.5f m, vmax/sqrt(gH) %.4f, fluid %zu -> %zu, mass %.6g -> %.6g kg/m\n",
-                label, r.p_err[0], r.p_err[1], r.p_err[2], r.surface_shift, r.vmax_ratio,
+    const std::string with = std::string(label) + ", Shifting 3 TFS 1.5";
+    expect_still(r, with.c_str(), p_tol, surface_tol, v_tol);
+    std::printf("still tank %s: fluid %zu -> %zu, mass %.6g -> %.6g kg/m\n", with.c_str(),
                 r.fluid_initial, r.fluid_final, r.mass_initial, r.mass_final);
-    for (double e : r.p_err) EXPECT_LT(std::fabs(e), p_tol);
-    EXPECT_LT(std::fabs(r.surface_shift), surface_tol);
-    EXPECT_LT(r.vmax_ratio, v_tol);
-    EXPECT_EQ(r.excluded, 0u);
     EXPECT_EQ(r.fluid_final, r.fluid_initial);
     EXPECT_EQ(r.mass_final, r.mass_initial);
 }
@@ -42,9 +40,7 @@ inline void expect_front_unchanged(const DamBreakResult& off, const DamBreakResu
                     100 * (on.front[i] / off.front[i] - 1), kDamDualSph[i]);
         EXPECT_NEAR(on.front[i] / off.front[i], 1.0, 0.03) << "T=" << T;
     }
-    EXPECT_EQ(on.mass_final, on.mass_initial);
-    EXPECT_EQ(on.excluded, 0u);
-    EXPECT_EQ(on.through_wall, 0u);
+    expect_dam_break_kept(on);
 }
 
 }  // namespace surge::test

@@ -1,7 +1,7 @@
 // Coarse variants of the physics acceptance runs of issue 3 (the full ones are in
 // tests/validation, label `validation`).
 #include "shifting_checks.hpp"
-#include "solver_probes.hpp"
+#include "validation_checks.hpp"
 
 #include <gtest/gtest.h>
 
@@ -19,28 +19,15 @@ using namespace surge;
 // the depth, and at H/dp = 20 we allow 0.03 (3x the fine criterion).
 TEST(PhysicsCoarse, StillTankMdbcHydrostatic) {
     const auto r = test::run_still_tank(0.4, 0.02, 2, 2.0);
-    std::printf("still tank mDBC dp=0.02: p errors %+.4f %+.4f %+.4f, surface %+.5f m, "
-                "vmax/sqrt(gH) %.4f, steps %llu\n",
-                r.p_err[0], r.p_err[1], r.p_err[2], r.surface_shift, r.vmax_ratio,
-                (unsigned long long)r.steps);
-    for (double e : r.p_err) EXPECT_LT(std::fabs(e), 0.03);
-    EXPECT_LT(std::fabs(r.surface_shift), 0.02 / 2);
-    EXPECT_LT(r.vmax_ratio, 0.03);
-    EXPECT_EQ(r.excluded, 0u);
+    test::expect_still(r, "mDBC dp=0.02", 0.03, 0.02 / 2, 0.03);
 }
 
 TEST(PhysicsCoarse, StillTankDbcStable) {
     const auto r = test::run_still_tank(0.4, 0.02, 1, 2.0);
-    std::printf("still tank DBC dp=0.02: p errors %+.4f %+.4f %+.4f, surface %+.5f m, "
-                "vmax/sqrt(gH) %.4f\n",
-                r.p_err[0], r.p_err[1], r.p_err[2], r.surface_shift, r.vmax_ratio);
     // "Stable": nothing excluded, no blow-up, the water stays at rest to the order of the
     // DBC wall gap (~h, so the surface may sit up to ~1.5 dp higher) and the pressure to
     // 5 %.
-    for (double e : r.p_err) EXPECT_LT(std::fabs(e), 0.05);
-    EXPECT_LT(std::fabs(r.surface_shift), 1.5 * 0.02);
-    EXPECT_LT(r.vmax_ratio, 0.05);
-    EXPECT_EQ(r.excluded, 0u);
+    test::expect_still(r, "DBC dp=0.02", 0.05, 1.5 * 0.02, 0.05);
 }
 
 // Acceptance 2, coarse: L = 0.1 m at dp = 0.005 (L/dp = 20 instead of 50).
@@ -50,22 +37,9 @@ TEST(PhysicsCoarse, StillTankDbcStable) {
 // against Koshizuka & Oka.
 TEST(PhysicsCoarse, DamBreakFront) {
     const auto r = test::run_dam_break(0.1, 0.8, 0.3, 0.005);
-    for (int i = 0; i < 6; ++i) {
-        const double T = 0.5 * (i + 1);
-        std::printf("dam break L/dp=20: T=%.1f Z/L=%.3f DualSPHysics %.2f (%+.1f%%)\n", T,
-                    r.front[i], test::kDamDualSph[i],
-                    100 * (r.front[i] / test::kDamDualSph[i] - 1));
-        EXPECT_NEAR(r.front[i] / test::kDamDualSph[i], 1.0, 0.10) << "T=" << T;
-    }
-    for (int i = 0; i < 7; ++i) {
-        std::printf("dam break L/dp=20: T=%.3f Z/L=%.3f Koshizuka & Oka %.3f (%+.1f%%)\n",
-                    test::kKoT[i], r.front_ko[i], test::kKoZ[i],
-                    100 * (r.front_ko[i] / test::kKoZ[i] - 1));
-        EXPECT_NEAR(r.front_ko[i] / test::kKoZ[i], 1.0, 0.20) << "T=" << test::kKoT[i];
-    }
-    EXPECT_EQ(r.mass_final, r.mass_initial);
-    EXPECT_EQ(r.excluded, 0u);
-    EXPECT_EQ(r.through_wall, 0u);
+    test::expect_front_near_dualsphysics(r, "L/dp=20", 0.10);
+    test::expect_front_near_koshizuka_oka(r, "L/dp=20", 0.20);
+    test::expect_dam_break_kept(r);
 }
 
 // The coarse still tank of StillTankMdbcHydrostatic with shifting (shifting_checks.hpp):

@@ -78,16 +78,22 @@ Reference riemann_reference(const State& a, const State& b) {
     return out;
 }
 
+// Adds term T's contribution for the pair (a fluid neighbour) to r.
+template <class T>
+void add(const Physics<2>& ph, const Pair<2>& q, PairRates<2>& r) {
+    int sums = 0;
+    T::template pair<FluidNeighbours>(T::Params::make(ph), q, r, sums, 0);
+}
+
 // What the fused loop makes of the four terms: acc = −m_b grad ∇_a W, drho summed.
 Reference terms_of(const State& a, const State& b) {
     const Physics<2> ph = physics();
     const Pair<2> q = pair_of(a, b);
     PairRates<2> r;
-    int s = 0;
-    PressureGradient::pair<FluidNeighbours>(PressureGradient::Params::make(ph), q, r, s, 0);
-    RiemannPressureDissipation::pair<FluidNeighbours>(RiemannPressureDissipation::Params::make(ph), q, r, s, 0);
-    Continuity::pair<FluidNeighbours>(Continuity::Params::make(ph), q, r, s, 0);
-    RiemannDensityDissipation::pair<FluidNeighbours>(RiemannDensityDissipation::Params::make(ph), q, r, s, 0);
+    add<PressureGradient>(ph, q, r);
+    add<RiemannPressureDissipation>(ph, q, r);
+    add<Continuity>(ph, q, r);
+    add<RiemannDensityDissipation>(ph, q, r);
     Reference out;
     for (int k = 0; k < 2; ++k) out.acc[k] = -double(q.mb) * r.grad * q.fac * q.dx[k];
     out.drho = r.drho;
@@ -118,8 +124,7 @@ TEST(RiemannTerms, ImpactSaturatesTheLimiterAtTheAcousticDissipation) {
     const State a{0, 0, 6, 0, 1000, 0}, b{0.003, 0, -6, 0, 1000, 0};
     const Pair<2> q = pair_of(a, b);
     PairRates<2> r;
-    int s = 0;
-    RiemannPressureDissipation::pair<FluidNeighbours>(RiemannPressureDissipation::Params::make(physics()), q, r, s, 0);
+    add<RiemannPressureDissipation>(physics(), q, r);
     EXPECT_NEAR(r.grad, kRho0 * kC0 * 12 / (1000.0 * 1000.0), 1e-6);
 }
 
@@ -127,8 +132,7 @@ TEST(RiemannTerms, SeparatingPairHasNoMomentumDissipation) {
     const State a{0, 0, -0.2, 0, 1000, 300}, b{0.003, 0, 0.2, 0, 1000, 300};
     const Pair<2> q = pair_of(a, b);
     PairRates<2> r;
-    int s = 0;
-    RiemannPressureDissipation::pair<FluidNeighbours>(RiemannPressureDissipation::Params::make(physics()), q, r, s, 0);
+    add<RiemannPressureDissipation>(physics(), q, r);
     EXPECT_EQ(r.grad, 0.f);
     expect_matches_paper(a, b);
 }
@@ -139,9 +143,8 @@ TEST(RiemannTerms, DensityDissipationTakesDensityFromTheHigherPressure) {
     const State a{0, 0, 0, 0, 1000, 500}, b{0.003, 0.002, 0, 0, 1000, 100};
     const Physics<2> ph = physics();
     PairRates<2> ra, rb;
-    int s = 0;
-    RiemannDensityDissipation::pair<FluidNeighbours>(RiemannDensityDissipation::Params::make(ph), pair_of(a, b), ra, s, 0);
-    RiemannDensityDissipation::pair<FluidNeighbours>(RiemannDensityDissipation::Params::make(ph), pair_of(b, a), rb, s, 0);
+    add<RiemannDensityDissipation>(ph, pair_of(a, b), ra);
+    add<RiemannDensityDissipation>(ph, pair_of(b, a), rb);
     EXPECT_LT(ra.drho, 0.f);
     EXPECT_NEAR(ra.drho, -rb.drho, 1e-6 * std::fabs(ra.drho));
     expect_matches_paper(a, b);
@@ -156,14 +159,13 @@ TEST(RiemannTerms, HydrostaticPressureIsNotDiffused) {
     const double dz = 0.003, dph = kRho0 * 9.81 * dz;
     const State a{0, 0, 0, 0, 1000, 500 + dph}, b{0, dz, 0, 0, 1000, 500};
     PairRates<2> r;
-    int s = 0;
-    RiemannDensityDissipation::pair<FluidNeighbours>(RiemannDensityDissipation::Params::make(ph), pair_of(a, b), r, s, 0);
+    add<RiemannDensityDissipation>(ph, pair_of(a, b), r);
     EXPECT_NEAR(r.drho, 0.f, 1e-6);
     const State a2{0, 0, 0, 0, 1000, 700 + dph};
     PairRates<2> r2, r0;
-    RiemannDensityDissipation::pair<FluidNeighbours>(RiemannDensityDissipation::Params::make(ph), pair_of(a2, b), r2, s, 0);
+    add<RiemannDensityDissipation>(ph, pair_of(a2, b), r2);
     const State a0{0, 0, 0, 0, 1000, 700};
-    RiemannDensityDissipation::pair<FluidNeighbours>(RiemannDensityDissipation::Params::make(physics()), pair_of(a0, b), r0, s, 0);
+    add<RiemannDensityDissipation>(physics(), pair_of(a0, b), r0);
     EXPECT_LT(r2.drho, 0.f);
     EXPECT_NEAR(r2.drho, r0.drho, 1e-4 * std::fabs(r0.drho));
 }

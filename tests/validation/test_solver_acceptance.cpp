@@ -1,6 +1,6 @@
 // Issue 3 acceptance 1 and 2 at full resolution (label `validation`; minutes each).
 #include "../solver/shifting_checks.hpp"
-#include "../solver/solver_probes.hpp"
+#include "../solver/validation_checks.hpp"
 
 #include <gtest/gtest.h>
 
@@ -15,47 +15,21 @@ using namespace surge;
 // alpha h c0 / 8 ~ 4e-3 m^2/s leaves the hydrostatic state untouched).
 TEST(SolverValidation, StillTankMdbc) {
     const auto r = test::run_still_tank(1.0, 0.01, 2, 2.0, 0.05);
-    std::printf("still tank mDBC dp=0.01: p errors %+.4f %+.4f %+.4f, surface %+.5f m, "
-                "vmax/sqrt(gH) %.4f, steps %llu\n",
-                r.p_err[0], r.p_err[1], r.p_err[2], r.surface_shift, r.vmax_ratio,
-                (unsigned long long)r.steps);
-    for (double e : r.p_err) EXPECT_LT(std::fabs(e), 0.02);
-    EXPECT_LT(std::fabs(r.surface_shift), 0.01 / 2);
-    EXPECT_LT(r.vmax_ratio, 0.01);
-    EXPECT_EQ(r.excluded, 0u);
+    test::expect_still(r, "mDBC dp=0.01", 0.02, 0.01 / 2, 0.01);
 }
 
 // The same with DBC must stay stable (no exclusion, water at rest to the DBC wall gap).
 TEST(SolverValidation, StillTankDbcStable) {
     const auto r = test::run_still_tank(1.0, 0.01, 1, 2.0, 0.01);
-    std::printf("still tank DBC dp=0.01: p errors %+.4f %+.4f %+.4f, surface %+.5f m, "
-                "vmax/sqrt(gH) %.4f\n",
-                r.p_err[0], r.p_err[1], r.p_err[2], r.surface_shift, r.vmax_ratio);
-    for (double e : r.p_err) EXPECT_LT(std::fabs(e), 0.05);
-    EXPECT_LT(std::fabs(r.surface_shift), 1.5 * 0.01);
-    EXPECT_LT(r.vmax_ratio, 0.05);
-    EXPECT_EQ(r.excluded, 0u);
+    test::expect_still(r, "DBC dp=0.01", 0.05, 1.5 * 0.01, 0.05);
 }
 
 // Dam break L = 0.25 m in a 2 m x 0.75 m tank, dp = 0.005, DBC.
 TEST(SolverValidation, DamBreakFront) {
     const auto r = test::run_dam_break(0.25, 2.0, 0.75, 0.005);
-    for (int i = 0; i < 6; ++i) {
-        const double T = 0.5 * (i + 1);
-        std::printf("dam break L/dp=50: T=%.1f Z/L=%.3f DualSPHysics %.2f (%+.1f%%)\n", T,
-                    r.front[i], test::kDamDualSph[i],
-                    100 * (r.front[i] / test::kDamDualSph[i] - 1));
-        EXPECT_NEAR(r.front[i] / test::kDamDualSph[i], 1.0, 0.05) << "T=" << T;
-    }
-    for (int i = 0; i < 7; ++i) {
-        std::printf("dam break L/dp=50: T=%.3f Z/L=%.3f Koshizuka & Oka %.3f (%+.1f%%)\n",
-                    test::kKoT[i], r.front_ko[i], test::kKoZ[i],
-                    100 * (r.front_ko[i] / test::kKoZ[i] - 1));
-        EXPECT_NEAR(r.front_ko[i] / test::kKoZ[i], 1.0, 0.20) << "T=" << test::kKoT[i];
-    }
-    EXPECT_EQ(r.mass_final, r.mass_initial);
-    EXPECT_EQ(r.excluded, 0u);
-    EXPECT_EQ(r.through_wall, 0u);
+    test::expect_front_near_dualsphysics(r, "L/dp=50", 0.05);
+    test::expect_front_near_koshizuka_oka(r, "L/dp=50", 0.20);
+    test::expect_dam_break_kept(r);
 }
 
 // Particle shifting (issue 14; shifting_checks.hpp): the still tank of StillTankMdbc
@@ -71,8 +45,7 @@ TEST(SolverValidation, DamBreakFrontUnchangedByShifting) {
     const auto off = test::run_dam_break(0.25, 2.0, 0.75, 0.005);
     const auto on = test::run_dam_break(0.25, 2.0, 0.75, 0.005, test::kShiftFull);
     test::expect_front_unchanged(off, on, "L/dp=50");
-    for (int i = 0; i < 6; ++i)
-        EXPECT_NEAR(on.front[i] / test::kDamDualSph[i], 1.0, 0.05) << "T=" << 0.5 * (i + 1);
+    test::expect_front_near_dualsphysics(on, "L/dp=50 with shifting", 0.05);
 }
 
 // The Riemann scheme (RiemannSolver 1, issue 14 point 3; docs/solver.md) with the water's
@@ -88,26 +61,12 @@ void riemann_laminar(CaseModel& m) {
 
 TEST(SolverValidation, StillTankMdbcRiemann) {
     const auto r = test::run_still_tank(1.0, 0.01, 2, 2.0, 0.05, {}, riemann_laminar);
-    std::printf("still tank mDBC Riemann dp=0.01: p errors %+.4f %+.4f %+.4f, surface %+.5f m, "
-                "vmax/sqrt(gH) %.4f, steps %llu\n",
-                r.p_err[0], r.p_err[1], r.p_err[2], r.surface_shift, r.vmax_ratio,
-                (unsigned long long)r.steps);
-    for (double e : r.p_err) EXPECT_LT(std::fabs(e), 0.02);
-    EXPECT_LT(std::fabs(r.surface_shift), 0.01 / 2);
-    EXPECT_LT(r.vmax_ratio, 0.01);
-    EXPECT_EQ(r.excluded, 0u);
+    test::expect_still(r, "mDBC dp=0.01, RiemannSolver 1", 0.02, 0.01 / 2, 0.01);
     EXPECT_EQ(r.mass_final, r.mass_initial);
 }
 
 TEST(SolverValidation, DamBreakFrontRiemann) {
     const auto r = test::run_dam_break(0.25, 2.0, 0.75, 0.005, {}, riemann_laminar);
-    for (int i = 0; i < 6; ++i) {
-        const double T = 0.5 * (i + 1);
-        std::printf("dam break Riemann L/dp=50: T=%.1f Z/L=%.3f DualSPHysics %.2f (%+.1f%%)\n", T,
-                    r.front[i], test::kDamDualSph[i], 100 * (r.front[i] / test::kDamDualSph[i] - 1));
-        EXPECT_NEAR(r.front[i] / test::kDamDualSph[i], 1.0, 0.05) << "T=" << T;
-    }
-    EXPECT_EQ(r.mass_final, r.mass_initial);
-    EXPECT_EQ(r.excluded, 0u);
-    EXPECT_EQ(r.through_wall, 0u);
+    test::expect_front_near_dualsphysics(r, "L/dp=50, RiemannSolver 1", 0.05);
+    test::expect_dam_break_kept(r);
 }
