@@ -43,6 +43,12 @@ NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(MotionGroup, ref, mkbounds, segm
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(PistonSolitary::Wave, startcoef, waveheight)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(PistonSolitary, mkbound, theory, start, depth,
                                                 waveheight, durationcoef, pistondir, extra_waves)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(PistonRegular, mkbound, start, duration, depth,
+                                                pistondir, waveorder, waveheight, waveperiod,
+                                                gainstroke, phase, ramp)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(DampingZone, limitmin, limitmax, overlimit, redumax,
+                                                factorxyz, has_domain, domain_xy, domain_zmin,
+                                                domain_zmax)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(FloatingBody, mkbound, name, mass, rhopbody, center,
                                                 inertia, translation_dof, rotation_dof, linvelini,
                                                 angvelini, kfric, sfric, restitution, shape,
@@ -75,6 +81,8 @@ nlohmann::json config_to_json(const CaseModel& m) {
     j["mks"] = m.mks;
     j["motions"] = m.motions;
     j["pistons"] = m.pistons;
+    j["regular_pistons"] = m.regular_pistons;
+    j["damping"] = m.damping;
     j["floatings"] = m.floatings;
     j["contact"] = m.contact;
     j["gauges"] = m.gauges;
@@ -98,6 +106,8 @@ void config_from_json(const nlohmann::json& j, CaseModel& m) {
     m.mks = j.at("mks").get<std::vector<MkInfo>>();
     m.motions = j.at("motions").get<std::vector<MotionGroup>>();
     m.pistons = j.at("pistons").get<std::vector<PistonSolitary>>();
+    m.regular_pistons = j.value("regular_pistons", std::vector<PistonRegular>{});
+    m.damping = j.value("damping", std::vector<DampingZone>{});
     m.floatings = j.at("floatings").get<std::vector<FloatingBody>>();
     m.contact = j.at("contact").get<ContactSettings>();
     m.gauges = j.at("gauges").get<std::vector<Gauge>>();

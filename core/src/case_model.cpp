@@ -37,4 +37,11 @@ void ParticleArrays::push_back(std::uint32_t pid, const Vec3& p, const Vec3& v, 
     mk.push_back(mkvalue);
 }
 
+std::vector<int> CaseModel::wavemaker_mkbounds() const {
+    std::vector<int> out;
+    for (const auto& p : pistons) out.push_back(p.mkbound);
+    for (const auto& p : regular_pistons) out.push_back(p.mkbound);
+    return out;
+}
+
 }  // namespace surge

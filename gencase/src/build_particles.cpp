@@ -383,9 +383,9 @@ void build_particles(CaseXml& x, CaseModel& m, const Lattice& lat, const Geometr
     };
     for (const auto& g : m.motions)
         if (!has_mk(g.ref)) x.warnings.push_back("motion ref " + std::to_string(g.ref) + " moves no particles");
-    for (const auto& ps : m.pistons)
-        if (!has_mk(ps.mkbound))
-            throw InputError(x.ctx.file, 0, "piston_solitary", "mkbound " + std::to_string(ps.mkbound) + " has no particles");
+    for (int mb : m.wavemaker_mkbounds())
+        if (!has_mk(mb))
+            throw InputError(x.ctx.file, 0, "wavepaddles", "piston mkbound " + std::to_string(mb) + " has no particles");
 }
 
 }  // namespace surge::gencase

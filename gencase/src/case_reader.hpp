@@ -78,12 +78,14 @@ struct CaseXml {
 // dp_override > 0 replaces definition@dp.
 CaseXml read_case_xml(const std::string& path, double dp_override, CaseModel& model);
 
-// Reading units (read_casedef.cpp / read_execution.cpp).
+// Reading units (read_casedef.cpp / read_execution.cpp / read_waves.cpp).
 void read_constants(CaseXml& x, const xml::Elem* e, CaseModel& m);
 void read_floatings(CaseXml& x, const xml::Elem* e, CaseModel& m);
 void read_properties(CaseXml& x, const xml::Elem* e);
 void read_motion(CaseXml& x, const xml::Elem* e, CaseModel& m);
 void read_execution(CaseXml& x, const xml::Elem* e, CaseModel& m);
+void read_wavepaddles(CaseXml& x, const xml::Elem* e, CaseModel& m);   // read_waves.cpp
+void read_damping(CaseXml& x, const xml::Elem* e, CaseModel& m);
 void read_normals(CaseXml& x, const xml::Elem* e);
 
 // "0,2-3" -> {0, 2, 3}: mk lists as DualSPHysics writes them (floating, links). Values at or

@@ -56,6 +56,9 @@ struct Walker {
         if (e->Name()[0] == '_') {
             line(ln, Use::Ignored, false, path, "switched off (the name starts with _)");
             return;
+        } else if (switched_off(e)) {
+            line(ln, Use::Ignored, false, path, "switched off (active=\"false\")");
+            return;
         } else if (refused.count(key)) {
             use = Use::Refused, note = refused[key];
         } else if (own) {

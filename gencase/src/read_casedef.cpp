@@ -398,7 +398,7 @@ CaseXml read_case_xml(const std::string& path, double dp_override, CaseModel& m)
         bool moving = false;
         for (const auto& g : m.motions)
             for (int v : g.mkbounds) moving = moving || v == f.body.mkbound;
-        for (const auto& p : m.pistons) moving = moving || p.mkbound == f.body.mkbound;
+        for (int v : m.wavemaker_mkbounds()) moving = moving || v == f.body.mkbound;
         if (moving && !f.from_list)
             fail(x.ctx, f.elem, "mkbound " + std::to_string(f.body.mkbound) + " is floating and moved by a motion or wavemaker");
         if (!moving) kept.push_back(f);
@@ -418,8 +418,8 @@ ParticleType bound_type(const CaseModel& m, int mkbound) {
     for (const auto& g : m.motions)
         for (int v : g.mkbounds)
             if (v == mkbound) return ParticleType::Moving;
-    for (const auto& p : m.pistons)
-        if (p.mkbound == mkbound) return ParticleType::Moving;
+    for (int v : m.wavemaker_mkbounds())
+        if (v == mkbound) return ParticleType::Moving;
     return ParticleType::Fixed;
 }
 

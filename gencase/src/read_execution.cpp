@@ -1,5 +1,5 @@
-// execution: parameters (keys as DualSPHysics), simulationdomain, and special:
-// wavepaddles/piston_solitary, gauges, chrono.
+// execution: parameters (keys as DualSPHysics), simulationdomain, and special: gauges,
+// chrono; wavepaddles and damping are read in read_waves.cpp.
 #include "case_reader.hpp"
 #include "xml_schema.hpp"
 
@@ -156,53 +156,6 @@ void read_parameters(CaseXml& x, const Elem* e, CaseModel& m) {
         fail(x.ctx, riemann, "parameter RiemannSolver 2 has its own density dissipation in place of DensityDT (expected DensityDT 0, found " + std::to_string(p.density_dt) + ")");
 }
 
-void read_piston_solitary(CaseXml& x, const Elem* e, CaseModel& m) {
-    PistonSolitary ps;
-    int waves = 1;
-    std::map<int, PistonSolitary::Wave> extra;
-    bool has_mk = false, has_depth = false, has_h = false;
-    for_children(x.ctx, e, {}, [&](const Elem* k) {
-        const std::string n = k->Name();
-        if (n == "mkbound") { ps.mkbound = attr_int(x.ctx, k, "value", 0); has_mk = true; }
-        else if (n == "theory") ps.theory = attr_int(x.ctx, k, "value", 2);
-        else if (n == "start") ps.start = value_of(x.ctx, k);
-        else if (n == "depth") { ps.depth = value_of(x.ctx, k); has_depth = true; }
-        else if (n == "waveheight") { ps.waveheight = value_of(x.ctx, k); has_h = true; }
-        else if (n == "durationcoef") ps.durationcoef = value_of(x.ctx, k);
-        else if (n == "pistondir") ps.pistondir = attr_vec3(x.ctx, k, Vec3(1, 0, 0));
-        else if (n == "waves") waves = attr_int(x.ctx, k, "value", 1);
-        else if (n == "savemotion") return;
-        else if (n.rfind("startcoef", 0) == 0 || n.rfind("waveheight", 0) == 0) {
-            const bool sc = n.rfind("startcoef", 0) == 0;
-            const int idx = std::atoi(n.c_str() + (sc ? 9 : 10));
-            if (idx < 2) fail(x.ctx, k, "unknown element in <piston_solitary>");
-            (sc ? extra[idx].startcoef : extra[idx].waveheight) = value_of(x.ctx, k);
-        } else if (n.rfind("durationcoef", 0) == 0) {
-            x.warnings.push_back("piston_solitary: " + n + " ignored (one durationcoef for all waves)");
-        } else {
-            fail(x.ctx, k, "unknown element in <piston_solitary>");
-        }
-    });
-    if (!has_mk) fail(x.ctx, e, "missing <mkbound>");
-    if (!has_depth || !(ps.depth > 0)) fail(x.ctx, e, "missing or non-positive <depth>");
-    if (!has_h || !(ps.waveheight > 0)) fail(x.ctx, e, "missing or non-positive <waveheight>");
-    if (ps.theory < 1 || ps.theory > 3) fail(x.ctx, child(e, "theory"), "theory must be 1, 2 or 3");
-    if (ps.pistondir.norm() == 0) fail(x.ctx, child(e, "pistondir"), "pistondir is zero");
-    ps.pistondir.normalize();
-    // Waves 2..N take the previous wave's values unless given (DualSPHysics defaults).
-    PistonSolitary::Wave prev{1.0, ps.waveheight};
-    for (int w = 2; w <= waves; ++w) {
-        PistonSolitary::Wave cur = prev;
-        if (extra.count(w)) {
-            if (extra[w].startcoef > 0) cur.startcoef = extra[w].startcoef;
-            if (extra[w].waveheight > 0) cur.waveheight = extra[w].waveheight;
-        }
-        ps.extra_waves.push_back(cur);
-        prev = cur;
-    }
-    m.pistons.push_back(ps);
-}
-
 void read_gauges(CaseXml& x, const Elem* e, CaseModel& m) {
     double def_dt = 0, def_start = 0, def_end = -1;
     auto timing = [&](const Elem* g, double& dt, double& start, double& end) {
@@ -280,11 +233,11 @@ void read_execution(CaseXml& x, const Elem* e, CaseModel& m) {
             read_parameters(x, k, m);
             return;
         }
-        at_most_once(x.ctx, k, {"wavepaddles", "gauges", "chrono", "surge"});
-        for_children(x.ctx, k, {"wavepaddles", "gauges", "chrono", "surge"}, [&](const Elem* s) {
+        at_most_once(x.ctx, k, {"wavepaddles", "damping", "gauges", "chrono", "surge"});
+        for_children(x.ctx, k, {"wavepaddles", "damping", "gauges", "chrono", "surge"}, [&](const Elem* s) {
             const std::string n = s->Name();
-            if (n == "wavepaddles")
-                for_children(x.ctx, s, {"piston_solitary"}, [&](const Elem* w) { read_piston_solitary(x, w, m); });
+            if (n == "wavepaddles") read_wavepaddles(x, s, m);
+            else if (n == "damping") read_damping(x, s, m);
             else if (n == "gauges") read_gauges(x, s, m);
             else if (n == "chrono") read_chrono(x, s, m);
             // <surge>: Surge-only settings, read by the solver from the XML copy (none yet).

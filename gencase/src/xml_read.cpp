@@ -136,6 +136,13 @@ void at_most_once(const Ctx& c, const Elem* e, std::initializer_list<const char*
     }
 }
 
+bool switched_off(const Elem* e) {
+    const char* a = e->Attribute("active");
+    if (!a) return false;
+    const std::string v = a;
+    return v == "false" || v == "0";
+}
+
 void for_children(const Ctx& c, const Elem* e, std::initializer_list<const char*> known,
                   const std::function<void(const Elem*)>& f) {
     for (const Elem* k = e->FirstChildElement(); k; k = k->NextSiblingElement()) {
@@ -149,6 +156,7 @@ void for_children(const Ctx& c, const Elem* e, std::initializer_list<const char*
             for (const char* n : known) list += (list.empty() ? "" : ", ") + std::string(n);
             why = std::string("unknown element inside <") + shown(e->Name(), 40) + "> (expected one of: " + list + ")";
         }
+        if (!why.empty() && switched_off(k)) continue;
         if (!why.empty()) {
             if (!recording) fail(c, k, why);
             recording->refused.push_back({{k->GetLineNum(), path_of(k)}, why});

@@ -52,6 +52,9 @@ void mark_used(const Elem* e);  // an element the reader takes (records when rec
 
 // `_`-prefixed elements are switched off, as in DualSPHysics.
 inline bool ignored(const Elem* e) { return e->Name()[0] == '_'; }
+// active="false" (or "0") switches an element off in DualSPHysics' special sections: such
+// an element is never refused, whatever it is (the readers of known ones skip it).
+bool switched_off(const Elem* e);
 
 // Every number read from a case XML is finite and at most this in size (a coordinate of
 // 1e308 m, or one that overflows h or the lattice, is a typo, not a case).

@@ -255,3 +255,87 @@ TEST(GencaseReader, RiemannSolverIsReadAndChecked) {
             <parameter key="RiemannSolver" value="2" />)", "expected DensityDT 0, found 3"}};
     expect_parameter_errors(bad);
 }
+
+// execution/special/wavepaddles/piston (regular waves) and damping/dampingzone as
+// DualSPHysics 5.4 writes them (_FmtXML_WavePaddles.xml, _FmtXML_Damping.xml): every field
+// read, the defaults, active="false" switching off even an element Surge refuses, and the
+// one-line errors.
+TEST(GencaseReader, RegularPistonAndDampingZone) {
+    const std::string motion = R"(<motion><objreal ref="7"><begin mov="1" start="0" /><mvnull id="1" /></objreal></motion>)";
+    const std::string exec = R"(
+  <special>
+    <wavepaddles>
+      <piston>
+        <mkbound value="7" /><start value="0.5" /><duration value="20" /><depth value="0.3" />
+        <pistondir x="2" y="0" z="0" /><waveorder value="2" /><waveheight value="0.05" />
+        <waveperiod value="1.2" /><gainstroke value="1.1" /><phase value="0.5" /><ramp value="2" />
+        <savemotion xpos="0.5" zpos="-0.1" />
+      </piston>
+      <piston_spectrum active="false"><mkbound value="7" /></piston_spectrum>
+    </wavepaddles>
+    <damping>
+      <dampingzone>
+        <limitmin x="0.6" y="0" z="0" /><limitmax x="0.9" y="0" z="0" /><overlimit value="0.5" />
+        <redumax value="20" /><factorxyz x="1" y="1" z="0.5" />
+        <domain zmin="-1" zmax="2"><point1 x="0" y="-1" /><point2 x="2" y="-1" /><point3 x="2" y="1" /><point4 x="0" y="1" /></domain>
+      </dampingzone>
+      <dampingzone><limitmin x="0" y="0" z="0" /><limitmax x="0.1" y="0" z="0" /></dampingzone>
+      <dampingbox active="false" />
+    </damping>
+  </special>)";
+    surge::test::TempDir d;
+    const auto m = gen(d, tank(motion, exec));
+    ASSERT_EQ(m.regular_pistons.size(), 1u);
+    const auto& p = m.regular_pistons[0];
+    EXPECT_EQ(p.mkbound, 7);
+    EXPECT_EQ(p.start, 0.5);
+    EXPECT_EQ(p.duration, 20);
+    EXPECT_EQ(p.depth, 0.3);
+    EXPECT_LE((p.pistondir - Vec3(1, 0, 0)).norm(), 1e-15);   // normalised
+    EXPECT_EQ(p.waveorder, 2);
+    EXPECT_EQ(p.waveheight, 0.05);
+    EXPECT_EQ(p.waveperiod, 1.2);
+    EXPECT_EQ(p.gainstroke, 1.1);
+    EXPECT_EQ(p.phase, 0.5);
+    EXPECT_EQ(p.ramp, 2);
+    for (const auto& i : m.mks)
+        if (i.mkvalue == 7 && i.type != surge::ParticleType::Fluid) EXPECT_EQ(i.type, surge::ParticleType::Moving);
+    ASSERT_EQ(m.damping.size(), 2u);
+    const auto& z = m.damping[0];
+    EXPECT_LE((z.limitmin - Vec3(0.6, 0, 0)).norm(), 0);
+    EXPECT_LE((z.limitmax - Vec3(0.9, 0, 0)).norm(), 0);
+    EXPECT_EQ(z.overlimit, 0.5);
+    EXPECT_EQ(z.redumax, 20);
+    EXPECT_EQ(z.factorxyz.z(), 0.5);
+    EXPECT_TRUE(z.has_domain);
+    EXPECT_EQ(z.domain_xy.size(), 8u);
+    EXPECT_EQ(z.domain_zmax, 2);
+    // DualSPHysics' defaults: overlimit 0, redumax 10, factors 1, no domain.
+    EXPECT_EQ(m.damping[1].overlimit, 0);
+    EXPECT_EQ(m.damping[1].redumax, 10);
+    EXPECT_EQ(m.damping[1].factorxyz, Vec3(1, 1, 1));
+    EXPECT_FALSE(m.damping[1].has_domain);
+
+    const std::pair<std::string, std::string> bad[] = {
+        {R"(<wavepaddles><piston><mkbound value="7" /><depth value="0.3" /><waveheight value="0.05" /></piston></wavepaddles>)",
+         "missing or non-positive <waveperiod>"},
+        {R"(<wavepaddles><piston><mkbound value="7" /><depth value="0.3" /><waveheight value="0.05" /><waveperiod value="1" /><waveorder value="3" /></piston></wavepaddles>)",
+         "waveorder must be 1 or 2"},
+        {R"(<wavepaddles><piston_spectrum><mkbound value="7" /></piston_spectrum></wavepaddles>)",
+         "not supported yet"},
+        {R"(<damping><dampingzone><limitmin x="1" y="0" z="0" /><limitmax x="1" y="0" z="0" /></dampingzone></damping>)",
+         "limitmax is the same point as limitmin"},
+        {R"(<damping><dampingzone><limitmin x="0" y="0" z="0" /><limitmax x="1" y="0" z="0" /><redumax value="-1" /></dampingzone></damping>)",
+         "redumax must not be negative"},
+        {R"(<damping><dampingcylinder /></damping>)", "Surge applies <dampingzone>"}};
+    for (const auto& [special, what] : bad) {
+        surge::test::TempDir db;
+        try {
+            gen(db, tank(motion, "<special>" + special + "</special>"));
+            ADD_FAILURE() << "accepted: " << special;
+        } catch (const surge::InputError& e) {
+            EXPECT_GT(e.line(), 0) << e.what();
+            EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
+        }
+    }
+}

@@ -40,7 +40,7 @@ solver::Snapshot run_steps(const CaseModel& m, int threads, int steps) {
 // A coarse dam break that is violent within a few hundred steps (walls, splashing),
 // once with DBC and once with mDBC + Verlet + cubic spline + Molteni diffusion, so every
 // branch of the interaction runs; variants 4 and 5 shift particles, 6 and 7 run the Riemann
-// scheme.
+// scheme, 8 damps the flow.
 CaseModel case_variant(int v) {
     // dp 0.004: ~2,700 particles, above the size where the solver starts using threads.
     CaseModel m = test::dam_break_2d(0.1, 0.4, 0.3, 0.004);
@@ -76,14 +76,27 @@ CaseModel case_variant(int v) {
         m.parameters.visco = 1e-6;
         m.parameters.density_dt = 0;
         m.parameters.shifting = 3;
+    } else if (v == 8) {   // full damping over the whole tank (waves/damping_zone.hpp)
+        DampingZone z;
+        z.limitmin = Vec3(-0.4, 0, 0);
+        z.limitmax = Vec3(0, 0, 0);
+        z.overlimit = 1;
+        z.redumax = 50;
+        m.damping.push_back(z);
     }
     return m;
+}
+
+double kinetic_energy(const solver::Snapshot& s) {
+    double e = 0;
+    for (std::size_t i = 0; i < s.vel.size(); ++i) e += double(s.vel[i]) * s.vel[i];
+    return e;
 }
 
 }  // namespace
 
 TEST(SimulationIdentity, OneAndTwoThreadsBitIdentical) {
-    for (int v = 0; v < 8; ++v) {
+    for (int v = 0; v < 9; ++v) {
         const CaseModel m = case_variant(v);
         const auto a = run_steps(m, 1, 200), b = run_steps(m, 2, 200);
         ASSERT_GT(a.time, 0);
@@ -113,9 +126,17 @@ TEST(SimulationIdentity, RiemannSolverChangesTheRun) {
     EXPECT_FALSE(same_bits(a.vel, b.vel));
 }
 
+// The damping zone takes kinetic energy out of the collapsing column: at full strength
+// (redumax 50 /s everywhere) the velocities lose a factor exp(-50 t) against what gravity
+// gives them, so by t ~ 0.02 s the kinetic energy is well below the undamped run's.
+TEST(SimulationIdentity, DampingZoneSlowsTheFlow) {
+    const auto a = run_steps(case_variant(0), 2, 400), b = run_steps(case_variant(8), 2, 400);
+    EXPECT_LT(kinetic_energy(b), 0.9 * kinetic_energy(a)) << "t = " << a.time << " s";
+}
+
 TEST(SimulationIdentity, RestartFromSavedStateBitIdentical) {
     test::TempDir tmp;
-    for (int v : {0, 1, 3, 6}) {
+    for (int v : {0, 1, 3, 6, 8}) {
         const CaseModel m = case_variant(v);
         auto full = solver::Simulation::create(m);
         for (int i = 0; i < 300; ++i) full->advance();

@@ -2,6 +2,7 @@
 
 #include "surge/core/errors.hpp"
 #include "surge/solver/waves/piston_driver.hpp"
+#include "surge/solver/waves/piston_regular.hpp"
 
 #include <algorithm>
 
@@ -105,17 +106,19 @@ std::vector<std::unique_ptr<PoseDriver>> make_drivers(const CaseModel& model) {
     // it to make the particles moving, and the wavemaker then drives them. So the piston
     // wins over an mvnull-only objreal; an objreal with a real motion for the same
     // mkbound is an error (two motions for one body, one would be silently dropped).
-    std::vector<int> piston_mkbounds;
-    for (const auto& p : model.pistons) {
-        if (std::find(piston_mkbounds.begin(), piston_mkbounds.end(), p.mkbound) !=
-            piston_mkbounds.end())
-            throw RunError("execution/special/wavepaddles: two piston_solitary for mkbound " +
-                           std::to_string(p.mkbound));
-        piston_mkbounds.push_back(p.mkbound);
+    const std::vector<int> piston_mkbounds = model.wavemaker_mkbounds();
+    for (std::size_t i = 0; i < piston_mkbounds.size(); ++i)
+        for (std::size_t j = 0; j < i; ++j)
+            if (piston_mkbounds[i] == piston_mkbounds[j])
+                throw RunError("execution/special/wavepaddles: two pistons for mkbound " +
+                               std::to_string(piston_mkbounds[i]));
+    const double gravity = model.constants.gravity.norm();
+    for (const auto& p : model.pistons)
         out.push_back(std::make_unique<PistonSolitaryDriver>(
-            p, model.constants.gravity.norm(),
-            std::vector<int>{absolute_mkbound(model, p.mkbound)}));
-    }
+            p, gravity, std::vector<int>{absolute_mkbound(model, p.mkbound)}));
+    for (const auto& p : model.regular_pistons)
+        out.push_back(std::make_unique<PistonRegularDriver>(
+            p, gravity, std::vector<int>{absolute_mkbound(model, p.mkbound)}));
     for (const auto& g : model.motions) {
         std::vector<int> mks;
         for (int mb : g.mkbounds) {
@@ -128,7 +131,7 @@ std::vector<std::unique_ptr<PoseDriver>> make_drivers(const CaseModel& model) {
                 if (s.kind != "mvnull")
                     throw RunError("casedef/motion objreal ref=" + std::to_string(g.ref) +
                                    " moves mkbound " + std::to_string(mb) + " with '" + s.kind +
-                                   "', which is also a piston_solitary wavemaker: give it only "
+                                   "', which is also a piston wavemaker: give it only "
                                    "mvnull (the piston drives it) or remove the piston");
         }
         if (!mks.empty()) out.push_back(std::make_unique<ImposedMotion>(g, std::move(mks)));

@@ -215,6 +215,7 @@ void Wcsph<D>::advance() {
     } else {
         step_verlet();
     }
+    apply_damping(last_dt_);
     time_ += last_dt_;
     ++counters_.steps;
     exclude_and_check();

@@ -153,6 +153,36 @@ struct PistonSolitary {
     std::vector<Wave> extra_waves;  // waves 2..N
 };
 
+// execution/special/wavepaddles/piston: regular waves of first or second order
+// (solver/waves/regular_paddle.hpp).
+struct PistonRegular {
+    int mkbound = 0;
+    double start = 0;
+    double duration = 0;        // s, 0: to the end of the run
+    double depth = 0;
+    Vec3 pistondir{1, 0, 0};
+    int waveorder = 1;          // 1 or 2
+    double waveheight = 0;
+    double waveperiod = 0;
+    double gainstroke = 1;
+    double phase = 0;           // in units of pi, as DualSPHysics
+    double ramp = 0;            // periods
+};
+
+// execution/special/damping/dampingzone: fluid velocity reduced between two planes
+// (solver/waves/damping_zone.hpp). The optional domain restricts it to a prism: a polygon in
+// x-y (domain_xy, its corners in order) between domain_zmin and domain_zmax.
+struct DampingZone {
+    Vec3 limitmin{0, 0, 0};
+    Vec3 limitmax{0, 0, 0};
+    double overlimit = 0;
+    double redumax = 10;
+    Vec3 factorxyz{1, 1, 1};
+    bool has_domain = false;
+    std::vector<double> domain_xy;   // x0, y0, x1, y1, ...
+    double domain_zmin = 0, domain_zmax = 0;
+};
+
 // casedef/floatings/floating, resolved.
 struct FloatingBody {
     int mkbound = 0;
@@ -243,11 +273,16 @@ struct CaseModel {
     std::vector<MkInfo> mks;
     std::vector<MotionGroup> motions;
     std::vector<PistonSolitary> pistons;
+    std::vector<PistonRegular> regular_pistons;
+    std::vector<DampingZone> damping;
     std::vector<FloatingBody> floatings;
     ContactSettings contact;
     std::vector<Gauge> gauges;
     std::vector<SolidGeometry> solids;   // fixed, moving and floating boundary solids
     ParticleArrays particles;
+
+    // mkbound values driven by a wavemaker of any kind.
+    std::vector<int> wavemaker_mkbounds() const;
 };
 
 }  // namespace surge

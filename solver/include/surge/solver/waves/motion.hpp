@@ -66,7 +66,8 @@ private:
 // mkboundfirst + mkbound as GenCase numbers them.
 int absolute_mkbound(const CaseModel& model, int mkbound);
 
-// All drivers of a case: piston_solitary wavemakers (piston_driver.hpp), then imposed
+// All drivers of a case: piston_solitary and piston wavemakers (piston_driver.hpp,
+// piston_regular.hpp), then imposed
 // motions. A piston's mkbound may also appear in an objreal with only mvnull segments (the
 // DualSPHysics idiom that makes it a moving boundary): the piston drives it. Any other
 // motion of a piston's mkbound is a RunError. Floating bodies are not made here: the solver

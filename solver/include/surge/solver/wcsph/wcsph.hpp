@@ -3,12 +3,13 @@
 // State is a structure of arrays kept sorted by (group, cell) (see neighbour_grid.hpp),
 // re-sorted at the end of every step (which also drops excluded particles), so that a
 // saved state restarts bit-identically. A step is: boundary motion, mDBC (if chosen),
-// pressure, interaction, integration (symplectic: twice), exclusion, sort.
+// pressure, interaction, integration (symplectic: twice), damping, exclusion, sort.
 #pragma once
 
 #include "surge/solver/bodies/floating_system.hpp"
 #include "surge/solver/boundaries/mdbc_slip.hpp"
 #include "surge/solver/sph/kernels.hpp"
+#include "surge/solver/waves/damping_zone.hpp"
 #include "surge/solver/waves/motion.hpp"
 #include "surge/solver/sph/neighbour_grid.hpp"
 #include "surge/solver/sph/particle_view.hpp"
@@ -73,6 +74,7 @@ private:
     void setup_shifting(const Parameters& par, double dp);   // wcsph_shifting.cpp
     const std::uint8_t* shift_cancels();
     void shift_displacements(double dt);
+    void apply_damping(double dt);   // wcsph_damping.cpp
     Vec3 to3(const VecN<D, double>& p) const;
     VecN<D, double> fromd(const Vec3& p) const;
 
@@ -101,6 +103,7 @@ private:
     std::vector<ShiftRates<D>> shift_;              // its sums, from the last interaction
     std::vector<VecN<D, float>> shift_dr_;          // its displacements for this step
     std::vector<std::uint8_t> shift_cancels_;
+    std::vector<DampingZoneLaw> damping_;           // execution/special/damping zones
 
     // State.
     ParticleSoA<D> p_;

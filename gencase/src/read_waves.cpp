@@ -1,0 +1,141 @@
+// execution/special/wavepaddles (piston_solitary, piston) and execution/special/damping
+// (dampingzone), with DualSPHysics' `active` switches on the sections and their children.
+#include "case_reader.hpp"
+
+#include <cstdlib>
+#include <map>
+
+namespace surge::gencase {
+using namespace xml;
+
+namespace {
+bool active(const CaseXml& x, const Elem* e) { return attr_bool(x.ctx, e, "active", true); }
+
+void read_piston_solitary(CaseXml& x, const Elem* e, CaseModel& m) {
+    PistonSolitary ps;
+    int waves = 1;
+    std::map<int, PistonSolitary::Wave> extra;
+    bool has_mk = false, has_depth = false, has_h = false;
+    for_children(x.ctx, e, {}, [&](const Elem* k) {
+        const std::string n = k->Name();
+        if (n == "mkbound") { ps.mkbound = attr_int(x.ctx, k, "value", 0); has_mk = true; }
+        else if (n == "theory") ps.theory = attr_int(x.ctx, k, "value", 2);
+        else if (n == "start") ps.start = value_of(x.ctx, k);
+        else if (n == "depth") { ps.depth = value_of(x.ctx, k); has_depth = true; }
+        else if (n == "waveheight") { ps.waveheight = value_of(x.ctx, k); has_h = true; }
+        else if (n == "durationcoef") ps.durationcoef = value_of(x.ctx, k);
+        else if (n == "pistondir") ps.pistondir = attr_vec3(x.ctx, k, Vec3(1, 0, 0));
+        else if (n == "waves") waves = attr_int(x.ctx, k, "value", 1);
+        else if (n == "savemotion") return;
+        else if (n.rfind("startcoef", 0) == 0 || n.rfind("waveheight", 0) == 0) {
+            const bool sc = n.rfind("startcoef", 0) == 0;
+            const int idx = std::atoi(n.c_str() + (sc ? 9 : 10));
+            if (idx < 2) fail(x.ctx, k, "unknown element in <piston_solitary>");
+            (sc ? extra[idx].startcoef : extra[idx].waveheight) = value_of(x.ctx, k);
+        } else if (n.rfind("durationcoef", 0) == 0) {
+            x.warnings.push_back("piston_solitary: " + n + " ignored (one durationcoef for all waves)");
+        } else {
+            fail(x.ctx, k, "unknown element in <piston_solitary>");
+        }
+    });
+    if (!has_mk) fail(x.ctx, e, "missing <mkbound>");
+    if (!has_depth || !(ps.depth > 0)) fail(x.ctx, e, "missing or non-positive <depth>");
+    if (!has_h || !(ps.waveheight > 0)) fail(x.ctx, e, "missing or non-positive <waveheight>");
+    if (ps.theory < 1 || ps.theory > 3) fail(x.ctx, child(e, "theory"), "theory must be 1, 2 or 3");
+    if (ps.pistondir.norm() == 0) fail(x.ctx, child(e, "pistondir"), "pistondir is zero");
+    ps.pistondir.normalize();
+    // Waves 2..N take the previous wave's values unless given (DualSPHysics defaults).
+    PistonSolitary::Wave prev{1.0, ps.waveheight};
+    for (int w = 2; w <= waves; ++w) {
+        PistonSolitary::Wave cur = prev;
+        if (extra.count(w)) {
+            if (extra[w].startcoef > 0) cur.startcoef = extra[w].startcoef;
+            if (extra[w].waveheight > 0) cur.waveheight = extra[w].waveheight;
+        }
+        ps.extra_waves.push_back(cur);
+        prev = cur;
+    }
+    m.pistons.push_back(ps);
+}
+
+// <piston>: regular waves (DualSPHysics' JWavePaddles defaults: start 0, duration 0 = to
+// the end, waveorder 1, gainstroke 1, phase 0, ramp 0).
+void read_piston_regular(CaseXml& x, const Elem* e, CaseModel& m) {
+    PistonRegular p;
+    bool has_mk = false, has_depth = false, has_h = false, has_t = false;
+    for_children(x.ctx, e, {"mkbound", "start", "duration", "depth", "pistondir", "waveorder", "waveheight",
+                            "waveperiod", "gainstroke", "phase", "ramp", "savemotion"}, [&](const Elem* k) {
+        const std::string n = k->Name();
+        if (n == "mkbound") { p.mkbound = attr_int(x.ctx, k, "value", 0); has_mk = true; }
+        else if (n == "start") p.start = value_of(x.ctx, k);
+        else if (n == "duration") p.duration = value_of(x.ctx, k);
+        else if (n == "depth") { p.depth = value_of(x.ctx, k); has_depth = true; }
+        else if (n == "pistondir") p.pistondir = attr_vec3(x.ctx, k, Vec3(1, 0, 0));
+        else if (n == "waveorder") p.waveorder = attr_int(x.ctx, k, "value", 1);
+        else if (n == "waveheight") { p.waveheight = value_of(x.ctx, k); has_h = true; }
+        else if (n == "waveperiod") { p.waveperiod = value_of(x.ctx, k); has_t = true; }
+        else if (n == "gainstroke") p.gainstroke = value_of(x.ctx, k);
+        else if (n == "phase") p.phase = value_of(x.ctx, k);
+        else if (n == "ramp") p.ramp = value_of(x.ctx, k);
+    });
+    if (!has_mk) fail(x.ctx, e, "missing <mkbound>");
+    if (!has_depth || !(p.depth > 0)) fail(x.ctx, e, "missing or non-positive <depth>");
+    if (!has_h || !(p.waveheight > 0)) fail(x.ctx, e, "missing or non-positive <waveheight>");
+    if (!has_t || !(p.waveperiod > 0)) fail(x.ctx, e, "missing or non-positive <waveperiod>");
+    if (p.waveorder != 1 && p.waveorder != 2)
+        fail(x.ctx, child(e, "waveorder"), "waveorder must be 1 or 2 (got " + std::to_string(p.waveorder) + ")");
+    if (p.duration < 0) fail(x.ctx, child(e, "duration"), "duration must not be negative (0: to the end)");
+    if (p.ramp < 0) fail(x.ctx, child(e, "ramp"), "ramp must not be negative (periods)");
+    if (p.pistondir.norm() == 0) fail(x.ctx, child(e, "pistondir"), "pistondir is zero");
+    p.pistondir.normalize();
+    m.regular_pistons.push_back(p);
+}
+
+void read_dampingzone(CaseXml& x, const Elem* e, CaseModel& m) {
+    DampingZone z;
+    z.limitmin = req_vec3(x.ctx, req_child(x.ctx, e, "limitmin"));
+    z.limitmax = req_vec3(x.ctx, req_child(x.ctx, e, "limitmax"));
+    if ((z.limitmax - z.limitmin).norm() == 0)
+        fail(x.ctx, child(e, "limitmax"), "limitmax is the same point as limitmin (expected the end of the zone)");
+    for_children(x.ctx, e, {"limitmin", "limitmax", "overlimit", "redumax", "factorxyz", "domain"}, [&](const Elem* k) {
+        const std::string n = k->Name();
+        if (n == "overlimit") z.overlimit = value_of(x.ctx, k);
+        else if (n == "redumax") z.redumax = value_of(x.ctx, k);
+        else if (n == "factorxyz") z.factorxyz = attr_vec3(x.ctx, k, Vec3(1, 1, 1));
+        else if (n == "domain") {
+            z.has_domain = true;
+            z.domain_zmin = req_double(x.ctx, k, "zmin");
+            z.domain_zmax = req_double(x.ctx, k, "zmax");
+            if (z.domain_zmax < z.domain_zmin) fail(x.ctx, k, "domain zmax is below zmin");
+            for_children(x.ctx, k, {}, [&](const Elem* q) {
+                const std::string qn = q->Name();
+                if (qn.rfind("point", 0) != 0) fail(x.ctx, q, "unknown element in <domain> (expected point1, point2, ...)");
+                z.domain_xy.push_back(req_double(x.ctx, q, "x"));
+                z.domain_xy.push_back(req_double(x.ctx, q, "y"));
+            });
+            if (z.domain_xy.size() < 6) fail(x.ctx, k, "the domain needs at least 3 points (a polygon in x-y)");
+        }
+    });
+    if (z.overlimit < 0) fail(x.ctx, child(e, "overlimit"), "overlimit must not be negative");
+    if (z.redumax < 0) fail(x.ctx, child(e, "redumax"), "redumax must not be negative");
+    m.damping.push_back(z);
+}
+}  // namespace
+
+void read_wavepaddles(CaseXml& x, const Elem* e, CaseModel& m) {
+    if (!active(x, e)) return;
+    for_children(x.ctx, e, {"piston_solitary", "piston"}, [&](const Elem* w) {
+        if (!active(x, w)) return;
+        if (std::string(w->Name()) == "piston") read_piston_regular(x, w, m);
+        else read_piston_solitary(x, w, m);
+    });
+}
+
+void read_damping(CaseXml& x, const Elem* e, CaseModel& m) {
+    if (!active(x, e)) return;
+    for_children(x.ctx, e, {"dampingzone"}, [&](const Elem* z) {
+        if (active(x, z)) read_dampingzone(x, z, m);
+    });
+}
+
+}  // namespace surge::gencase
