@@ -58,7 +58,7 @@ NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(ContactSettings::Material, mkbou
                                                 restitution)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(ContactSettings, distancedp, materials)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(Gauge, kind, name, point0, point2, pointdp,
-                                                masslimit_coef, masslimit,
+                                                masslimit_coef, masslimit, distlimit, distlimit_coefh,
                                                 computedt, start, end)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SolidGeometry, mk, kind, center, size, rotation,
                                                 vertices, triangles)

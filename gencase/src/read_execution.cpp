@@ -165,7 +165,7 @@ void read_gauges(CaseXml& x, const Elem* e, CaseModel& m) {
             end = attr_double(x.ctx, k, "end", end);
         }
     };
-    for_children(x.ctx, e, {"default", "swl", "velocity"}, [&](const Elem* g) {
+    for_children(x.ctx, e, {"default", "swl", "velocity", "maxz"}, [&](const Elem* g) {
         const std::string n = g->Name();
         if (n == "default") {
             timing(g, def_dt, def_start, def_end);
@@ -196,6 +196,20 @@ void read_gauges(CaseXml& x, const Elem* e, CaseModel& m) {
                     if (!(gg.masslimit > 0)) fail(x.ctx, ml, "masslimit value must be positive (kg)");
                 }
             }
+        } else if (n == "maxz") {
+            // DualSPHysics' maxz: the highest fluid particle within distlimit of the vertical
+            // through point0, between point0 and point0 + height.
+            gg.point0 = req_vec3(x.ctx, req_child(x.ctx, g, "point0"));
+            const Elem* ht = req_child(x.ctx, g, "height");
+            const double height = value_of(x.ctx, ht);
+            if (!(height > 0)) fail(x.ctx, ht, "height must be positive (m above point0)");
+            gg.point2 = gg.point0 + Vec3(0, 0, height);
+            const Elem* dl = req_child(x.ctx, g, "distlimit");
+            if (has_attr(dl, "coefh")) gg.distlimit_coefh = req_double(x.ctx, dl, "coefh");
+            else if (has_attr(dl, "coefdp")) gg.distlimit = req_double(x.ctx, dl, "coefdp") * m.dp;
+            else gg.distlimit = value_of(x.ctx, dl);
+            if (!(gg.distlimit > 0 || gg.distlimit_coefh > 0))
+                fail(x.ctx, dl, "distlimit must be positive (value in m, coefdp or coefh)");
         } else {
             gg.point0 = req_vec3(x.ctx, req_child(x.ctx, g, "point"));
             gg.point2 = gg.point0;

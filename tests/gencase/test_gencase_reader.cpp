@@ -339,3 +339,29 @@ TEST(GencaseReader, RegularPistonAndDampingZone) {
         }
     }
 }
+
+// The maxz gauge as _FmtXML_Gauges.xml writes it: distlimit as a value, coefdp or coefh.
+TEST(GencaseReader, MaxZGauge) {
+    const std::string exec = R"(<special><gauges>
+      <maxz name="a"><point0 x="0.9" y="0" z="0" /><height value="2.1" /><distlimit value="0.04" /></maxz>
+      <maxz name="b"><point0 x="0.9" y="0" z="0" /><height value="2.1" /><distlimit coefdp="2" /></maxz>
+      <maxz name="c"><point0 x="0.9" y="0" z="0.1" /><height value="0.5" /><distlimit coefh="0.1" /></maxz>
+    </gauges></special>)";
+    surge::test::TempDir d;
+    const auto m = gen(d, tank("", exec));
+    ASSERT_EQ(m.gauges.size(), 3u);
+    EXPECT_EQ(m.gauges[0].kind, "maxz");
+    EXPECT_EQ(m.gauges[0].distlimit, 0.04);
+    EXPECT_NEAR(m.gauges[0].point2.z(), 2.1, 1e-15);
+    EXPECT_NEAR(m.gauges[1].distlimit, 0.02, 1e-15);   // 2 dp
+    EXPECT_EQ(m.gauges[2].distlimit_coefh, 0.1);
+    EXPECT_NEAR(m.gauges[2].point2.z(), 0.6, 1e-15);
+    surge::test::TempDir db;
+    try {
+        gen(db, tank("", R"(<special><gauges><maxz name="a"><point0 x="0.9" y="0" z="0" /><distlimit value="0.04" /></maxz></gauges></special>)"));
+        ADD_FAILURE() << "accepted a maxz without height";
+    } catch (const surge::InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("height"), std::string::npos) << e.what();
+        EXPECT_GT(e.line(), 0);
+    }
+}

@@ -118,7 +118,14 @@ CaseModel dam_break_with_gauges() {
     vel.name = "vel_air";
     vel.point0 = vel.point2 = Vec3(0.37, 0, 0.2);
     vel.computedt = 0.0025;
-    m.gauges = {wet, dry, vel};
+    Gauge top;   // maxz over the column
+    top.kind = "maxz";
+    top.name = "top";
+    top.point0 = Vec3(0.05, 0, 0);
+    top.point2 = Vec3(0.05, 0, 0.3);
+    top.distlimit = 0.01;
+    top.computedt = 0.005;
+    m.gauges = {wet, dry, vel, top};
     return m;
 }
 
@@ -249,6 +256,15 @@ TEST(InRunGauges, AgreeWithPostGaugesNoWaterValuesWhenDryAndRestartSafe) {
     for (const auto& row : vel.rows) {
         ASSERT_EQ(row.size(), 4u);
         for (int k = 1; k < 4; ++k) EXPECT_EQ(*row[k], 0.0);
+    }
+    // maxz: the highest particle of the column near x = 0.05, half a dp below the surface
+    // that the swl gauge finds there (within a dp at every time both sampled).
+    const Csv top = read_csv(c / "out/gauges/top.csv");
+    ASSERT_EQ(top.header, (std::vector<std::string>{"time [s]", "zmax [m]"}));
+    ASSERT_EQ(top.rows.size(), wet.rows.size());
+    for (std::size_t i = 0; i < top.rows.size(); ++i) {
+        EXPECT_EQ(*top.rows[i][0], *wet.rows[i][0]);
+        EXPECT_NEAR(*top.rows[i][1], *wet.rows[i][3], 0.01) << "t = " << *top.rows[i][0];
     }
     // Sampling times: consecutive rows 0.005 s apart up to one step.
     for (std::size_t i = 1; i < wet.rows.size(); ++i)

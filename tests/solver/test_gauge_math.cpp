@@ -196,3 +196,22 @@ TEST(GaugeMath, SwlWithNoWaterGivesPoint0AndAllWaterGivesPoint2) {
     const surge::Vec3 far = swl(w, dp, 3, kNoWhere, kNoWhere + surge::Vec3(0, 0, 1), 0.1);
     EXPECT_EQ(far.z(), kNoWhere.z());
 }
+
+// maxz (DualSPHysics' gauge): the highest fluid particle within distlimit of the vertical
+// through point0, between point0.z and point0.z + height; point0.z when there is none.
+TEST(GaugeMath, MaxZIsTheHighestParticleNearTheVertical) {
+    Water w = lattice(0.01, 3, 0.1);            // top layer at z = 0.1
+    w.pos.insert(w.pos.end(), {0.104, 0.05, 0.3});   // a drop 4 mm from the vertical at x = 0.1
+    w.rho.push_back(1000.f);
+    w.pos.insert(w.pos.end(), {0.1, 0.08, 0.5});      // 30 mm away in y
+    w.rho.push_back(1000.f);
+    const FluidCloud c = w.cloud(0.01, 3);
+    const surge::Vec3 bottom(0.1, 0.05, 0.0);
+    EXPECT_DOUBLE_EQ(max_fluid_z(c, 3, bottom, 1.0, 0.005), 0.3);
+    EXPECT_DOUBLE_EQ(max_fluid_z(c, 3, bottom, 1.0, 0.04), 0.5);
+    EXPECT_DOUBLE_EQ(max_fluid_z(c, 3, bottom, 0.25, 0.005), 0.1);   // the drop is above the top
+    // In 2-D y is not a distance: the particle 30 mm away in y is on the vertical.
+    EXPECT_DOUBLE_EQ(max_fluid_z(c, 2, bottom, 1.0, 0.005), 0.5);
+    // Nothing within the radius: point0's z.
+    EXPECT_DOUBLE_EQ(max_fluid_z(c, 3, surge::Vec3(0.5, 0.05, 0.02), 1.0, 0.005), 0.02);
+}

@@ -188,4 +188,15 @@ std::optional<std::vector<double>> shepard_interpolate(const FluidCloud& c, cons
     return acc;
 }
 
+double max_fluid_z(const FluidCloud& c, int dim, const Vec3& bottom, double top, double radius) {
+    double z = bottom.z();
+    for (std::size_t i = 0; i < c.count; ++i) {
+        const double* p = c.pos + 3 * i;
+        const double dx = p[0] - bottom.x(), dy = dim == 2 ? 0.0 : p[1] - bottom.y();
+        if (dx * dx + dy * dy <= radius * radius && p[2] >= bottom.z() && p[2] <= top)
+            z = std::max(z, p[2]);
+    }
+    return z;
+}
+
 }  // namespace surge::solver

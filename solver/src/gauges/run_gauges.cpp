@@ -41,8 +41,13 @@ std::optional<std::string> check_gauge(const Gauge& g, const CaseModel& m) {
     } else if (g.kind == "velocity") {
         const std::string out = outside_domain(m, g.point0);
         if (!out.empty()) warning = where(g) + ": point " + out + ": it sees no water";
+    } else if (g.kind == "maxz") {
+        if (!(g.point2.z() > g.point0.z())) throw RunError(where(g) + ": height must be positive");
+        if (!(g.distlimit > 0 || g.distlimit_coefh > 0)) throw RunError(where(g) + ": distlimit must be positive");
+        if (!segment_meets_domain(m, g.point0, g.point2))
+            warning = where(g) + ": its vertical from point0 misses the case domain: it sees no water";
     } else {
-        throw RunError(where(g) + ": unknown gauge kind (expected swl or velocity)");
+        throw RunError(where(g) + ": unknown gauge kind (expected swl, velocity or maxz)");
     }
     if (g.computedt < 0) throw RunError(where(g) + ": computedt must be >= 0");
     if (g.name.empty() || g.name.find_first_of("/\\") != std::string::npos)
@@ -52,6 +57,7 @@ std::optional<std::string> check_gauge(const Gauge& g, const CaseModel& m) {
 
 // Columns as DualSPHysics names them (swlx, swly, swlz), in Surge's `name [unit]` style.
 std::string header_of(const Gauge& g) {
+    if (g.kind == "maxz") return "time [s],zmax [m]";
     return g.kind == "swl" ? "time [s],swlx [m],swly [m],swlz [m]"
                            : "time [s],vx [m/s],vy [m/s],vz [m/s]";
 }
@@ -82,6 +88,10 @@ std::vector<double> measure_gauge(const Gauge& g, const CaseModel& model, const 
     c.count = rho.size();
     c.mass = model.constants.massfluid;
     const GaugeKernel k{model.parameters.kernel, model.dim, model.constants.h};
+    if (g.kind == "maxz") {
+        const double r = g.distlimit_coefh > 0 ? g.distlimit_coefh * model.constants.h : g.distlimit;
+        return {max_fluid_z(c, model.dim, g.point0, g.point2.z(), r)};
+    }
     if (g.kind == "swl") {
         const Vec3 p = swl_point(c, near_segment(c, k, g.point0, g.point2), k, g.point0, g.point2,
                                  g.pointdp, swl_threshold(g, model));

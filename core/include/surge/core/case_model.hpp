@@ -237,10 +237,15 @@ struct SolidGeometry {
 
 // execution/special/gauges.
 struct Gauge {
-    std::string kind;     // "swl" (free-surface elevation) or "velocity"
+    std::string kind;     // "swl" (free-surface elevation), "velocity" or "maxz"
     std::string name;
-    Vec3 point0{0, 0, 0}; // swl: start of the line (any direction); velocity: the point
-    Vec3 point2{0, 0, 0}; // swl: end of the line
+    Vec3 point0{0, 0, 0}; // swl: start of the line (any direction); velocity: the point;
+                          // maxz: the bottom point
+    Vec3 point2{0, 0, 0}; // swl: end of the line; maxz: point0 + height (0, 0, 1)
+    // maxz: radius around the vertical through point0, in m (distlimit value or coefdp x dp),
+    // or distlimit_coefh x h when that is set (h is known only when the case is made).
+    double distlimit = 0;
+    double distlimit_coefh = 0;
     double pointdp = 0;   // swl: step along the line
     // swl: masslimit as DualSPHysics gives it, a coefficient of the fluid particle mass
     // (masslimit@coef) or a mass in kg (masslimit@value); 0: the dimension's default.

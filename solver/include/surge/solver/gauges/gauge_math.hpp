@@ -87,6 +87,11 @@ std::vector<std::uint32_t> near_segment(const FluidCloud& c, const GaugeKernel& 
 Vec3 swl_point(const FluidCloud& c, const std::vector<std::uint32_t>& near, const GaugeKernel& k,
                const Vec3& point0, const Vec3& point2, double pointdp, double threshold);
 
+// ---- maxz gauges (execution/special/gauges/maxz) ----
+// The highest fluid particle within `radius` of the vertical through `bottom` (horizontal
+// distance: x and y in 3-D, x in 2-D) with bottom.z <= z <= top; bottom.z when there is none.
+double max_fluid_z(const FluidCloud& c, int dim, const Vec3& bottom, double top, double radius);
+
 // Shepard-normalised interpolation of a per-particle field (n_comp values each) at a point;
 // empty when no fluid particle is within the support.
 std::optional<std::vector<double>> shepard_interpolate(const FluidCloud& c, const float* field,
