@@ -1,19 +1,23 @@
-// Issue 16, point 2 (ctest label `validation`): examples/regular_waves2d.xml, a piston making
-// regular waves of second order (Madsen 1971) in d = 0.1 m, T = 0.64 s, H = 0.04 m at
-// dp = 4 mm (H/dp = 10), with a damping zone in front of the end wall.
-//  - Over 4.5-8 s (steady state at the gauges: the reflection of the first waves from the
-//    far end has come back by ~4.5 s) the three gauges 0.25, 0.30 and 0.38 m from the piston
-//    face separate the incident and the reflected wave and fit the wavenumber
-//    (post/wave_reflection.hpp, Mansard & Funke 1980).
-//  - The incident height 2 a_I within 5 % of H (the issue's figure); for a Stokes
-//    second-order wave the crest-to-trough height is 2 a_1, the bound harmonic adding to
-//    crest and trough alike.
-//  - The mean zero up-crossing height at the first gauge within 5 % of H.
+// Issue 16, point 2 (ctest label `validation`): a piston making regular waves at dp = 4 mm
+// with H = 0.04 m (H/dp = 10, the issue's coarsest resolution) and a damping zone in front of
+// the end wall, in two cases:
+//  - examples/regular_waves2d.xml: d = 0.1 m, T = 0.64 s, kH/2 = 0.24, Ursell number 11, a
+//    steep wave at the edge of second-order theory;
+//  - examples/regular_waves2d_mild.xml: d = 0.148 m, T = 0.78 s, kH/2 = 0.16, Ursell 7.7.
+// Over the steady state at the gauges (after the reflection of the first waves from the far
+// end has come back) three gauges 0.1 L and 0.25 L apart separate the incident and the
+// reflected wave and fit the wavenumber (post/wave_reflection.hpp, Mansard & Funke 1980).
+//  - The mean zero up-crossing (crest-to-trough) height at the first gauge within 5 % of H,
+//    the issue's figure. For a Stokes second-order wave this is H (the bound harmonic adds to
+//    crest and trough alike); the first harmonic alone is not, once higher harmonics carry
+//    part of the wave.
 //  - The damping zone leaves a reflected wave below 10 % of the incident one (the issue's
 //    figure); without it the end wall reflects all of it.
-// The same case with waveorder 1 checks the linear transfer function on the first harmonic
-// (its crest-to-trough height is not asserted: a first-order paddle also radiates a free
-// second harmonic, which makes the height vary along the flume).
+// The steep case with waveorder 1 checks the linear transfer function alone, with the same
+// criteria. At kd = 1.185 Madsen's second-order stroke is 0.3 % of the first-order one (the
+// correction changes sign near kd = 1.16), so there both orders make the same wave; the mild
+// case (kd = 1.18) is in the same band. A case that tells the orders apart needs shallower
+// water (at kd = 0.5 and H/d = 0.4 the correction is 25 % of the stroke).
 #include "solitary_wave_check.hpp"
 #include "surge/post/wave_reflection.hpp"
 #include "surge/solver/waves/regular_paddle.hpp"
@@ -27,76 +31,94 @@
 using namespace surge;
 
 namespace {
+struct WaveCase {
+    double depth, period, t0, t1;
+    std::vector<std::string> gauges;   // swl gauge names "xX", X the gauge's x
+};
+const WaveCase kSteep{0.1, 0.64, 4.5, 8.0, {"x0.35", "x0.4", "x0.48"}};
+const WaveCase kMild{0.148, 0.78, 6.0, 9.0, {"x0.45", "x0.53", "x0.65"}};
+constexpr double kH = 0.04, kFace = 0.1;   // target height; the piston face at rest, x (m)
+
 struct WaveFigures {
     post::IncidentReflected sep;
     double k_linear = 0, gauge_height = 0;
 };
 
-// The three gauges' records over the steady state, separated with the fitted wavenumber.
-WaveFigures analyse(const std::filesystem::path& c) {
-    const double depth = 0.1, T = 0.64, face = 0.1, t0 = 4.5, t1 = 8.0, H = 0.04;
+// The gauges' records over the steady state, separated with the fitted wavenumber.
+WaveFigures analyse(const std::filesystem::path& c, const WaveCase& w) {
     std::vector<post::WaveRecord> g;
-    for (const char* name : {"x0.35", "x0.4", "x0.48"}) {
-        const test::GaugeSeries s = test::read_gauge_csv(c / "out/gauges" / (std::string(name) + ".csv"), 1e9);
+    for (const std::string& name : w.gauges) {
+        const test::GaugeSeries s = test::read_gauge_csv(c / "out/gauges" / (name + ".csv"), 1e9);
         post::WaveRecord r;
-        r.x = std::stod(std::string(name).substr(1)) - face;
+        r.x = std::stod(name.substr(1)) - kFace;
         r.t = s.t;
         r.eta = s.z;
         g.push_back(r);
     }
     WaveFigures f;
-    if (g[0].t.size() < 1000 || g[0].t.back() < t1 - 0.01) {
+    if (g[0].t.size() < 1000 || g[0].t.back() < w.t1 - 0.01) {
         ADD_FAILURE() << c << ": gauge records too short";
         return f;
     }
-    f.k_linear = solver::dispersion_wavenumber(2 * M_PI / T, depth, 9.81);
-    f.sep = post::fit_wavenumber(g, T, f.k_linear, t0, t1);
-    f.gauge_height = post::mean_wave_height(g[0], t0, t1);
+    f.k_linear = solver::dispersion_wavenumber(2 * M_PI / w.period, w.depth, 9.81);
+    f.sep = post::fit_wavenumber(g, w.period, f.k_linear, w.t0, w.t1);
+    f.gauge_height = post::mean_wave_height(g[0], w.t0, w.t1);
     const post::IncidentReflected& r = f.sep;
-    std::cout << "regular waves, " << c.string() << ": incident height " << 2 * r.incident << " m ("
-              << 100 * (2 * r.incident / H - 1) << " % of H), reflected amplitude " << r.reflected
-              << " m, K_r " << r.coefficient << ", k " << r.k << " rad/m (linear " << f.k_linear << ", "
-              << 100 * (r.k / f.k_linear - 1) << " %), fit RMS " << r.rms_residual << " m over "
-              << r.samples << " samples; mean wave height at x = 0.35 " << f.gauge_height << " m ("
-              << 100 * (f.gauge_height / H - 1) << " % of H)\n";
-    ::testing::Test::RecordProperty("incident_height_error_pct", std::to_string(100 * (2 * r.incident / H - 1)));
+    std::cout << "regular waves, " << c.string() << ": mean wave height at " << w.gauges[0] << " "
+              << f.gauge_height << " m (" << 100 * (f.gauge_height / kH - 1) << " % of H); first harmonic "
+              << "incident 2 a_I = " << 2 * r.incident << " m (" << 100 * (2 * r.incident / kH - 1)
+              << " % of H), reflected " << r.reflected << " m, K_r " << r.coefficient << "; k " << r.k
+              << " rad/m (linear " << f.k_linear << ", " << 100 * (r.k / f.k_linear - 1) << " %), fit RMS "
+              << r.rms_residual << " m over " << r.samples << " samples\n";
+    ::testing::Test::RecordProperty("gauge_height_error_pct", std::to_string(100 * (f.gauge_height / kH - 1)));
+    ::testing::Test::RecordProperty("incident_first_harmonic_error_pct", std::to_string(100 * (2 * r.incident / kH - 1)));
     ::testing::Test::RecordProperty("reflection_coefficient", std::to_string(r.coefficient));
-    ::testing::Test::RecordProperty("gauge_height_error_pct", std::to_string(100 * (f.gauge_height / H - 1)));
     return f;
+}
+
+// gencase + run of an example with one text replaced (nothing replaced when `from` is empty),
+// or the finished run named by the environment variable `env`.
+std::filesystem::path run_variant(const char* env, const test::TempDir& d, const std::string& example,
+                                  const std::string& from, const std::string& to) {
+    if (const char* reuse = std::getenv(env); reuse && *reuse) return reuse;
+    std::string xml = test::read_file(test::example(example));
+    if (!from.empty()) {
+        EXPECT_NE(xml.find(from), std::string::npos) << from;
+        if (xml.find(from) != std::string::npos) xml.replace(xml.find(from), from.size(), to);
+    }
+    test::write_file(d / "case.xml", xml);
+    const auto c = d / "case";
+    auto r = test::run_surge("gencase '" + (d / "case.xml").string() + "' '" + c.string() + "'");
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    r = test::run_surge("run '" + c.string() + "' --no-vtk");
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    return c;
 }
 }  // namespace
 
-TEST(WavemakerValidation, SecondOrderPistonMakesTheWaveAndTheDampingZoneAbsorbsIt) {
-    // SURGE_REGULAR_WAVES_CASE=DIR analyses a finished run of examples/regular_waves2d.xml
-    // (`surge gencase examples/regular_waves2d.xml DIR && surge run DIR`, ~11 min on 2 cores).
+// SURGE_REGULAR_WAVES_CASE=DIR analyses a finished run of examples/regular_waves2d.xml
+// (`surge gencase examples/regular_waves2d.xml DIR && surge run DIR`, ~11 min on 2 cores).
+TEST(WavemakerValidation, SecondOrderPistonSteepWave) {
     test::TempDir d;
-    const auto c = test::reused_or_new_run("SURGE_REGULAR_WAVES_CASE", d.path(), "regular_waves2d.xml", "");
-    const double H = 0.04;
-    const WaveFigures f = analyse(c);
-    EXPECT_NEAR(2 * f.sep.incident, H, 0.05 * H);
-    EXPECT_NEAR(f.gauge_height, H, 0.05 * H);
+    const WaveFigures f = analyse(run_variant("SURGE_REGULAR_WAVES_CASE", d, "regular_waves2d.xml", "", ""), kSteep);
+    EXPECT_NEAR(f.gauge_height, kH, 0.05 * kH);
     EXPECT_LT(f.sep.coefficient, 0.10);
 }
 
-TEST(WavemakerValidation, FirstOrderPistonMakesTheFirstHarmonic) {
-    // SURGE_REGULAR_WAVES1_CASE=DIR analyses a finished run of the case with waveorder 1.
+// SURGE_REGULAR_WAVES_MILD_CASE=DIR: a finished run of examples/regular_waves2d_mild.xml (~26 min).
+TEST(WavemakerValidation, SecondOrderPistonMildWave) {
     test::TempDir d;
-    std::filesystem::path c;
-    if (const char* reuse = std::getenv("SURGE_REGULAR_WAVES1_CASE"); reuse && *reuse) {
-        c = reuse;
-    } else {
-        std::string xml = test::read_file(test::example("regular_waves2d.xml"));
-        const std::string from = "<waveorder value=\"2\" />";
-        ASSERT_NE(xml.find(from), std::string::npos);
-        xml.replace(xml.find(from), from.size(), "<waveorder value=\"1\" />");
-        test::write_file(d / "first_order.xml", xml);
-        c = d / "case";
-        auto r = test::run_surge("gencase '" + (d / "first_order.xml").string() + "' '" + c.string() + "'");
-        ASSERT_EQ(r.exit_code, 0) << r.output;
-        r = test::run_surge("run '" + c.string() + "' --no-vtk");
-        ASSERT_EQ(r.exit_code, 0) << r.output;
-    }
-    const WaveFigures f = analyse(c);
-    EXPECT_NEAR(2 * f.sep.incident, 0.04, 0.05 * 0.04);
+    const WaveFigures f = analyse(run_variant("SURGE_REGULAR_WAVES_MILD_CASE", d, "regular_waves2d_mild.xml", "", ""), kMild);
+    EXPECT_NEAR(f.gauge_height, kH, 0.05 * kH);
+    EXPECT_LT(f.sep.coefficient, 0.10);
+}
+
+// SURGE_REGULAR_WAVES1_CASE=DIR: a finished run of regular_waves2d.xml with waveorder 1.
+TEST(WavemakerValidation, FirstOrderPistonSteepWave) {
+    test::TempDir d;
+    const WaveFigures f = analyse(run_variant("SURGE_REGULAR_WAVES1_CASE", d, "regular_waves2d.xml",
+                                              "<waveorder value=\"2\" />", "<waveorder value=\"1\" />"),
+                                  kSteep);
+    EXPECT_NEAR(f.gauge_height, kH, 0.05 * kH);
     EXPECT_LT(f.sep.coefficient, 0.10);
 }
