@@ -37,8 +37,11 @@ NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(Parameters, step_algorithm, verl
                                                 periodic_x, periodic_y, periodic_z)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(Domain, min, max)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(MotionSegment, kind, duration, velocity,
-                                                acceleration, ang_velocity, axis_p1, axis_p2, freq,
-                                                ampl, phase, phase_in_deg, next)
+                                                acceleration, ang_velocity, ang_acceleration,
+                                                vel_prev, axis_p1, axis_p2, ref, freq, ampl, phase,
+                                                phase_in_deg, sinu_freq, sinu_ampl, sinu_phase,
+                                                phase_prev, file, sample_time, sample_pos,
+                                                sample_ang, next)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(MotionGroup, ref, mkbounds, segments, first)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(PistonSolitary::Wave, startcoef, waveheight)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(PistonSolitary, mkbound, theory, start, depth,

@@ -10,63 +10,201 @@
 namespace surge::solver {
 namespace {
 
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kDeg = kPi / 180.0;
 
-// Advances `p` by `tau` seconds of segment `s` and sets its velocity to the one at the end.
-void apply_segment(const MotionSegment& s, double tau, RigidPose& p) {
-    if (s.kind == "mvnull") {
-        p.lin_vel.setZero();
-        p.ang_vel.setZero();
-    } else if (s.kind == "mvrect") {
-        p.trans += s.velocity * tau;
-        p.lin_vel = s.velocity;
-        p.ang_vel.setZero();
-    } else if (s.kind == "mvrectace") {
-        // x = v0 tau + a tau^2 / 2, v = v0 + a tau (velocity = initial velocity).
-        p.trans += s.velocity * tau + 0.5 * tau * tau * s.acceleration;
-        p.lin_vel = s.velocity + tau * s.acceleration;
-        p.ang_vel.setZero();
-    } else if (s.kind == "mvrot") {
-        // Rotation by angle w tau about the axis p1 -> p2 (right-hand rule), w in deg/s:
-        // x' = Q (x - p1) + p1, so R' = Q R and T' = Q (T - p1) + p1.
-        const Vec3 u = (s.axis_p2 - s.axis_p1).normalized();
-        const double w = s.ang_velocity * kDeg;
-        const Eigen::Matrix3d q = Eigen::AngleAxisd(w * tau, u).toRotationMatrix();
-        p.rot = q * p.rot;
-        p.trans = q * (p.trans - s.axis_p1) + s.axis_p1;
-        p.ang_vel = w * u;
-        p.lin_vel = -p.ang_vel.cross(s.axis_p1);
-    } else if (s.kind == "mvrectsinu") {
-        // x = A (sin(2 pi f tau + phi) - sin(phi)), per axis; v = 2 pi f A cos(...).
-        Vec3 phi = s.phase_in_deg ? Vec3(s.phase * kDeg) : s.phase;
-        for (int k = 0; k < 3; ++k) {
-            const double om = 2 * 3.14159265358979323846 * s.freq[k];
-            p.trans[k] += s.ampl[k] * (std::sin(om * tau + phi[k]) - std::sin(phi[k]));
-            p.lin_vel[k] = s.ampl[k] * om * std::cos(om * tau + phi[k]);
-        }
-        p.ang_vel.setZero();
+// What one segment hands to the next, as DualSPHysics' running motion data: the straight
+// velocity (mvrect, mvrectace), the angular speed (mvrot*, mvcir*), the sinusoids' phases,
+// and where each circular motion's reference point is now. A segment that names no velini
+// or phase starts from these; everything else starts at zero.
+struct Chain {
+    RigidPose pose;
+    Vec3 lin_rate{0, 0, 0};  // m/s
+    double ang_rate = 0;     // deg/s
+    Vec3 phase{0, 0, 0};     // rad, mvrectsinu
+    double phase_uni = 0;    // rad, mvrotsinu and mvcirsinu
+    // mvcir*: ref point as written -> where it is. DualSPHysics keeps one point per distinct
+    // ref of an object, moved only by the circular motions that name it.
+    std::vector<std::pair<Vec3, Vec3>> refs;
+
+    Vec3& ref_point(const Vec3& written) {
+        for (auto& [w, now] : refs)
+            if (w == written) return now;
+        refs.emplace_back(written, written);
+        return refs.back().second;
+    }
+};
+
+// An angle swept so far and its rate (rad, rad/s).
+struct Sweep {
+    double theta = 0;
+    double omega = 0;
+};
+
+// Uniformly accelerated: theta = w0 tau + alpha tau^2 / 2, omega = w0 + alpha tau.
+Sweep accelerated(double w0, double alpha, double tau) {
+    return {w0 * tau + 0.5 * alpha * tau * tau, w0 + alpha * tau};
+}
+
+// Sinusoid with amplitude a, frequency f, phase phi: a (sin(2 pi f tau + phi) - sin phi),
+// rate 2 pi f a cos(2 pi f tau + phi).
+Sweep sinusoid(double a, double f, double phi, double tau) {
+    const double om = 2 * kPi * f;
+    return {a * (std::sin(om * tau + phi) - std::sin(phi)), a * om * std::cos(om * tau + phi)};
+}
+
+// A table's value at time t, linear between rows, and its slope there; after the last
+// row the last value and no slope (DualSPHysics keeps the last position). Rows are the
+// intervals (t_i-1, t_i], as DualSPHysics searches them.
+template <class V>
+std::pair<V, V> sampled(const std::vector<double>& times, const std::vector<V>& values, double t) {
+    const auto hi = std::lower_bound(times.begin(), times.end(), t);
+    const V zero = values.front() - values.front();
+    if (hi == times.end()) return {values.back(), zero};
+    if (hi == times.begin()) return {values.front(), zero};
+    const std::size_t k = std::size_t(hi - times.begin());
+    const double dt = times[k] - times[k - 1];
+    const V slope = (values[k] - values[k - 1]) / dt;
+    return {values[k - 1] + (t - times[k - 1]) * slope, slope};
+}
+
+// Turns the body by s.theta about the axis through p1 along u at rate s.omega:
+// x' = Q (x - p1) + p1, so R' = Q R and T' = Q (T - p1) + p1; v = omega u x (x - p1).
+void rotate(RigidPose& p, const MotionSegment& seg, const Sweep& s) {
+    const Vec3 u = (seg.axis_p2 - seg.axis_p1).normalized();
+    const Eigen::Matrix3d q = Eigen::AngleAxisd(s.theta, u).toRotationMatrix();
+    p.rot = q * p.rot;
+    p.trans = q * (p.trans - seg.axis_p1) + seg.axis_p1;
+    p.ang_vel = s.omega * u;
+    p.lin_vel = -p.ang_vel.cross(seg.axis_p1);
+}
+
+// DualSPHysics' circular motion "without rotation": the reference point c turns by
+// s.theta about the axis and the body translates with it, keeping its orientation:
+// c' = Q (c - p1) + p1, T' = T + c' - c; every point moves at omega u x (c' - p1).
+void carry_around(Chain& ch, const MotionSegment& seg, const Sweep& s) {
+    const Vec3 u = (seg.axis_p2 - seg.axis_p1).normalized();
+    Vec3& c = ch.ref_point(seg.ref);
+    const Vec3 moved = Eigen::AngleAxisd(s.theta, u) * (c - seg.axis_p1) + seg.axis_p1;
+    ch.pose.trans += moved - c;
+    ch.pose.lin_vel = s.omega * u.cross(moved - seg.axis_p1);
+    ch.pose.ang_vel.setZero();
+    c = moved;
+}
+
+// Translates the body by d at velocity v.
+void translate(RigidPose& p, const Vec3& d, const Vec3& v) {
+    p.trans += d;
+    p.lin_vel = v;
+    p.ang_vel.setZero();
+}
+
+// Per axis: x = A (sin(2 pi f tau + phi) - sin phi) (mvrectsinu).
+void translate_sinusoid(RigidPose& p, const MotionSegment& s, const Vec3& phi, double tau) {
+    Vec3 d, v;
+    for (int k = 0; k < 3; ++k) {
+        const Sweep w = sinusoid(s.ampl[k], s.freq[k], phi[k], tau);
+        d[k] = w.theta;
+        v[k] = w.omega;
+    }
+    translate(p, d, v);
+}
+
+// The table's change since its first row, tau seconds into it (mvrectfile, mvrotfile):
+// the file's clock starts at its first time, as in DualSPHysics.
+template <class V>
+std::pair<V, V> since_first_row(const std::vector<double>& times, const std::vector<V>& values,
+                                double tau) {
+    auto [value, slope] = sampled(times, values, times.front() + tau);
+    return {value - values.front(), slope};
+}
+
+Sweep file_sweep(const MotionSegment& s, double tau) {
+    const auto [ang, rate] = since_first_row(s.sample_time, s.sample_ang, tau);
+    return {ang * kDeg, rate * kDeg};
+}
+
+// Advances the chain by `tau` seconds of segment `s`: the pose, its velocity at the end,
+// and the running values the next segment may start from (reset first, as DualSPHysics
+// resets them at every segment).
+void apply_segment(const MotionSegment& s, double tau, Chain& ch) {
+    const Vec3 lin0 = s.vel_prev ? ch.lin_rate : s.velocity;
+    const double ang0 = (s.vel_prev ? ch.ang_rate : s.ang_velocity) * kDeg;
+    const Vec3 phase0 = s.phase_prev ? ch.phase : s.phase;  // rad (gencase converts degrees)
+    const double phase_uni0 = s.phase_prev ? ch.phase_uni : s.sinu_phase;
+    ch.lin_rate.setZero();
+    ch.ang_rate = 0;
+    ch.phase.setZero();
+    ch.phase_uni = 0;
+    RigidPose& p = ch.pose;
+    const std::string& k = s.kind;
+    if (k == "mvnull" || k == "wait") {
+        translate(p, Vec3::Zero(), Vec3::Zero());
+    } else if (k == "mvrect") {
+        translate(p, s.velocity * tau, s.velocity);
+        ch.lin_rate = s.velocity;
+    } else if (k == "mvrectace") {
+        // x = v0 tau + a tau^2 / 2, v = v0 + a tau.
+        ch.lin_rate = lin0 + tau * s.acceleration;
+        translate(p, lin0 * tau + 0.5 * tau * tau * s.acceleration, ch.lin_rate);
+    } else if (k == "mvrot" || k == "mvcir") {
+        const Sweep w{ang0 * tau, ang0};
+        k == "mvrot" ? rotate(p, s, w) : carry_around(ch, s, w);
+        ch.ang_rate = s.ang_velocity;
+    } else if (k == "mvrotace" || k == "mvcirace") {
+        const Sweep w = accelerated(ang0, s.ang_acceleration * kDeg, tau);
+        k == "mvrotace" ? rotate(p, s, w) : carry_around(ch, s, w);
+        ch.ang_rate = w.omega / kDeg;
+    } else if (k == "mvrectsinu") {
+        translate_sinusoid(p, s, phase0, tau);
+        ch.phase = phase0 + 2 * kPi * tau * s.freq;
+    } else if (k == "mvrotsinu" || k == "mvcirsinu") {
+        const Sweep w = sinusoid(s.sinu_ampl * kDeg, s.sinu_freq, phase_uni0, tau);
+        k == "mvrotsinu" ? rotate(p, s, w) : carry_around(ch, s, w);
+        ch.phase_uni = phase_uni0 + 2 * kPi * s.sinu_freq * tau;
+    } else if (k == "mvrectfile") {
+        const auto [d, v] = since_first_row(s.sample_time, s.sample_pos, tau);
+        translate(p, d, v);
+    } else if (k == "mvrotfile") {
+        rotate(p, s, file_sweep(s, tau));
     }
 }
 
 bool known_kind(const std::string& k) {
-    return k == "mvnull" || k == "mvrect" || k == "mvrectace" || k == "mvrot" ||
-           k == "mvrectsinu";
+    for (const char* n : {"mvnull", "wait", "mvrect", "mvrectace", "mvrot", "mvrotace", "mvcir",
+                          "mvcirace", "mvrectsinu", "mvrotsinu", "mvcirsinu", "mvrectfile",
+                          "mvrotfile"})
+        if (k == n) return true;
+    return false;
+}
+
+// A file motion needs at least two rows of increasing times (gencase checks the file).
+bool table_ok(const MotionSegment& s) {
+    const std::size_t n = s.sample_time.size();
+    if (s.kind == "mvrectfile") return n >= 2 && s.sample_pos.size() == n;
+    if (s.kind == "mvrotfile") return n >= 2 && s.sample_ang.size() == n;
+    return true;
 }
 
 }  // namespace
 
 ImposedMotion::ImposedMotion(const MotionGroup& group, std::vector<int> mks)
     : group_(group), mks_(std::move(mks)) {
-    for (const auto& s : group_.segments)
+    const std::string where = "casedef/motion objreal ref=" + std::to_string(group_.ref) + ": motion '";
+    for (const auto& s : group_.segments) {
         if (!known_kind(s.kind))
-            throw RunError("casedef/motion objreal ref=" + std::to_string(group_.ref) +
-                           ": motion '" + s.kind +
-                           "' is not supported (expected mvnull, mvrect, mvrectace, mvrot or "
-                           "mvrectsinu)");
+            throw RunError(where + s.kind +
+                           "' is not supported (expected mvnull, wait, mvrect, mvrectace, mvrot, "
+                           "mvrotace, mvcir, mvcirace, mvrectsinu, mvrotsinu, mvcirsinu, "
+                           "mvrectfile or mvrotfile)");
+        if (!table_ok(s))
+            throw RunError(where + s.kind + "' has no table of at least two rows in the case");
+    }
 }
 
 RigidPose ImposedMotion::pose(double t) const {
-    RigidPose p;
+    Chain ch;
+    RigidPose& p = ch.pose;
     if (group_.segments.empty() || t <= 0) return p;
     int s = group_.first;
     double tau = t;
@@ -80,10 +218,10 @@ RigidPose ImposedMotion::pose(double t) const {
         const MotionSegment& seg = group_.segments[std::size_t(s)];
         const bool forever = seg.duration <= 0;
         if (forever || tau <= seg.duration) {
-            apply_segment(seg, tau, p);
+            apply_segment(seg, tau, ch);
             return p;
         }
-        apply_segment(seg, seg.duration, p);
+        apply_segment(seg, seg.duration, ch);
         tau -= seg.duration;
         s = seg.next;
     }

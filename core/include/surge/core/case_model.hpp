@@ -116,16 +116,32 @@ struct Domain {
     Vec3 max{0, 0, 0};
 };
 
-// One imposed-motion segment of casedef/motion (mvnull, mvrect, mvrot, mvrectsinu, ...).
+// One imposed-motion segment of casedef/motion, in DualSPHysics' units (docs/gencase.md,
+// "Motion"). File motions carry their table: the case does not depend on the file after
+// gencase.
 struct MotionSegment {
-    std::string kind;          // "mvnull", "mvrect", "mvrectace", "mvrot", "mvrectsinu", ...
+    std::string kind;          // "mvnull", "wait", "mvrect", "mvrectace", "mvrot", "mvrotace",
+                               // "mvcir", "mvcirace", "mvrectsinu", "mvrotsinu", "mvcirsinu",
+                               // "mvrectfile", "mvrotfile"
     double duration = 0;       // s; <= 0 means forever
-    Vec3 velocity{0, 0, 0};    // mvrect: m/s
+    Vec3 velocity{0, 0, 0};    // mvrect: m/s; mvrectace: velini
     Vec3 acceleration{0, 0, 0};// mvrectace
-    double ang_velocity = 0;   // mvrot: deg/s (DualSPHysics unit)
-    Vec3 axis_p1{0, 0, 0}, axis_p2{0, 0, 1}; // mvrot axis
+    double ang_velocity = 0;   // mvrot, mvcir: deg/s (DualSPHysics unit); mvrotace, mvcirace: velini
+    double ang_acceleration = 0; // mvrotace, mvcirace: deg/s^2
+    // mvrectace, mvrotace, mvcirace without velini: start at the previous segment's running
+    // velocity (DualSPHysics' VelPrev).
+    bool vel_prev = false;
+    Vec3 axis_p1{0, 0, 0}, axis_p2{0, 0, 1}; // rotations and circles: the axis
+    Vec3 ref{0, 0, 0};         // mvcir, mvcirace, mvcirsinu: the point carried around the axis
     Vec3 freq{0, 0, 0}, ampl{0, 0, 0}, phase{0, 0, 0}; // mvrectsinu: Hz, m, rad
-    bool phase_in_deg = false;
+    bool phase_in_deg = false; // what the XML said (phase is stored in rad either way)
+    double sinu_freq = 0, sinu_ampl = 0, sinu_phase = 0; // mvrotsinu, mvcirsinu: Hz, deg, rad
+    // Sinusoids without phase: continue the previous segment's running phase (PhasePrev).
+    bool phase_prev = false;
+    std::string file;                  // mvrectfile, mvrotfile: the data file as written
+    std::vector<double> sample_time;   // s, increasing
+    std::vector<Vec3> sample_pos;      // mvrectfile: m (0 in a component the file does not give)
+    std::vector<double> sample_ang;    // mvrotfile: deg
     int next = -1;             // index in the group's list of the segment that follows (-1: end)
 };
 

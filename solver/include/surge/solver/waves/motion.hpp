@@ -6,7 +6,8 @@
 // mDBC normals follow as n(t) = R(t) n0. The equations never see the driver: the solver
 // asks each driver for its pose at the time of the (half) step and places its particles.
 //
-//  - ImposedMotion: casedef/motion (mvnull, mvrect, mvrectace, mvrot, mvrectsinu), a pure
+//  - ImposedMotion: casedef/motion (mvnull, wait, mvrect*, mvrot*, mvcir*, the sinusoids and
+//    the file motions mvrectfile, mvrotfile whose tables the case holds), a pure
 //    function of time.
 //  - A piston wavemaker is a PoseDriver with T(t) = X(t) dir (see solitary_paddle.hpp).
 //  - A floating body (FloatingDriver, floating_system.hpp) reports wants_force(); the solver
@@ -47,7 +48,8 @@ public:
 };
 
 // casedef/motion/objreal: the chain of segments, each starting where the previous one
-// ended (pose and, for mvrectace, velocity).
+// ended (pose; and velocity or phase where a segment gives no velini or phase, as in
+// DualSPHysics).
 class ImposedMotion : public PoseDriver {
 public:
     // `mks`: absolute mk values of the group's mkbounds. Throws RunError for a segment kind
