@@ -1,9 +1,12 @@
-// casedef/motion: objreal groups with their chains of segments (mvnull, wait, mvrect,
-// mvrectace, mvrot, mvrectsinu), in DualSPHysics units (angles in degrees unless
-// anglesunits="radians"; Surge stores mvrot in deg/s as DualSPHysics does).
+// casedef/motion: objreal groups with their chains of segments, in DualSPHysics units
+// (angles in degrees unless anglesunits="radians"; Surge stores angular rates in deg/s and
+// deg/s^2 as DualSPHysics does, phases in rad). File motions (mvrectfile and its older
+// names mvfile, mvpredef; mvrotfile) are read here and their rows stored in the case.
 #include "case_reader.hpp"
+#include "motion_table.hpp"
 
 #include <cmath>
+#include <filesystem>
 #include <map>
 
 namespace surge::gencase {
@@ -18,9 +21,102 @@ bool radians(const CaseXml& x, const Elem* e) {
     return u == "radians";
 }
 
+// <TAG NAME="..."/> of segment s, an angle (or rate) in its anglesunits, in degrees.
+double degrees_of(const CaseXml& x, const Elem* s, const Elem* k, const char* name) {
+    return req_double(x.ctx, k, name) * (radians(x, s) ? 180.0 / kPi : 1.0);
+}
+
+// The rotation axis axisp1 -> axisp2 (right-hand rule).
+void read_axis(const CaseXml& x, const Elem* s, MotionSegment& seg) {
+    seg.axis_p1 = attr_vec3(x.ctx, req_child(x.ctx, s, "axisp1"));
+    seg.axis_p2 = attr_vec3(x.ctx, req_child(x.ctx, s, "axisp2"));
+    if ((seg.axis_p2 - seg.axis_p1).norm() == 0) fail(x.ctx, s, "axisp1 and axisp2 coincide");
+}
+
+// mvrot*, mvcir*: vel (mvrot, mvcir) or ace and an optional velini (the *ace kinds; without
+// it the segment starts at the previous one's angular speed); mvcir* also the ref point.
+void read_turn(const CaseXml& x, const Elem* s, MotionSegment& seg) {
+    read_axis(x, s, seg);
+    const std::string k = seg.kind;
+    if (k == "mvcir" || k == "mvcirace") seg.ref = attr_vec3(x.ctx, req_child(x.ctx, s, "ref"));
+    if (k == "mvrot" || k == "mvcir") {
+        seg.ang_velocity = degrees_of(x, s, req_child(x.ctx, s, "vel"), "ang");
+        return;
+    }
+    seg.ang_acceleration = degrees_of(x, s, req_child(x.ctx, s, "ace"), "ang");
+    const Elem* v = child(s, "velini");
+    seg.vel_prev = !v;
+    if (v) seg.ang_velocity = degrees_of(x, s, v, "ang");
+}
+
+// mvrotsinu, mvcirsinu: freq@v (Hz), ampl@v (an angle), phase@v (an angle; without it the
+// previous segment's phase goes on).
+void read_turn_sinu(const CaseXml& x, const Elem* s, MotionSegment& seg) {
+    read_axis(x, s, seg);
+    if (seg.kind == "mvcirsinu") seg.ref = attr_vec3(x.ctx, req_child(x.ctx, s, "ref"));
+    seg.sinu_freq = req_double(x.ctx, req_child(x.ctx, s, "freq"), "v");
+    seg.sinu_ampl = degrees_of(x, s, req_child(x.ctx, s, "ampl"), "v");
+    const Elem* ph = child(s, "phase");
+    seg.phase_prev = !ph;
+    if (ph) seg.sinu_phase = degrees_of(x, s, ph, "v") * kPi / 180.0;
+}
+
+// <file name="..."/>: the data file, relative to the case XML's folder, as drawfilestl.
+std::string data_path(const CaseXml& x, const Elem* f) {
+    if (!has_attr(f, "name")) fail(x.ctx, f, "missing attribute name (the motion data file)");
+    std::filesystem::path p = attr_str(f, "name");
+    if (p.is_relative()) p = std::filesystem::path(x.ctx.dir) / p;
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(p, ec))
+        fail(x.ctx, f, "motion data file '" + shown(p.string()) + "' does not exist or is not a file");
+    return p.string();
+}
+
+// mvrectfile: <file name fields fieldtime fieldx fieldy fieldz/>, columns 0-based; a
+// component without its field does not move (DualSPHysics).
+void read_rect_file(const CaseXml& x, const Elem* s, MotionSegment& seg) {
+    const Elem* f = req_child(x.ctx, s, "file");
+    const std::string path = data_path(x, f);
+    if (!has_attr(f, "fields") || !has_attr(f, "fieldtime"))
+        fail(x.ctx, f, "needs fields (values per row) and fieldtime (the time's column)");
+    const int fields = attr_int(x.ctx, f, "fields", 0);
+    auto column = [&](const char* name) {
+        const int c = attr_int(x.ctx, f, name, -1);
+        if (has_attr(f, name) && (c < 0 || c >= fields))
+            fail(x.ctx, f, std::string(name) + "=" + std::to_string(c) + " is not a column of fields=" +
+                               std::to_string(fields) + " (columns count from 0)");
+        return c;
+    };
+    const int ct = column("fieldtime");
+    const int cx = column("fieldx"), cy = column("fieldy"), cz = column("fieldz");
+    if (cx < 0 && cy < 0 && cz < 0) fail(x.ctx, f, "needs at least one of fieldx, fieldy, fieldz");
+    std::vector<int> wanted;
+    for (int c : {cx, cy, cz}) wanted.push_back(c < 0 ? ct : c);  // ct: read, then dropped
+    const MotionTable t = read_motion_table(path, path, seg.kind, fields, ct, wanted);
+    seg.file = attr_str(f, "name");
+    seg.sample_time = t.time;
+    for (const auto& row : t.values)
+        seg.sample_pos.push_back(Vec3(cx < 0 ? 0 : row[0], cy < 0 ? 0 : row[1], cz < 0 ? 0 : row[2]));
+}
+
+// mvrotfile: <file name/> of rows "time angle" (the angle in anglesunits) and the axis.
+void read_rot_file(const CaseXml& x, const Elem* s, MotionSegment& seg) {
+    read_axis(x, s, seg);
+    const Elem* f = req_child(x.ctx, s, "file");
+    const std::string path = data_path(x, f);
+    const MotionTable t = read_motion_table(path, path, seg.kind, 2, 0, {1});
+    const double to_deg = radians(x, s) ? 180.0 / kPi : 1.0;
+    seg.file = attr_str(f, "name");
+    seg.sample_time = t.time;
+    for (const auto& row : t.values) seg.sample_ang.push_back(row[0] * to_deg);
+}
+
+void no_children(const CaseXml& x, const Elem* s) { for_children(x.ctx, s, {}, [](const Elem*) {}); }
+
 MotionSegment read_segment(const CaseXml& x, const Elem* s, int& id, int& next) {
     MotionSegment seg;
     seg.kind = s->Name();
+    if (seg.kind == "mvfile" || seg.kind == "mvpredef") seg.kind = "mvrectfile";  // older names
     id = attr_int(x.ctx, s, "id", -1);
     next = attr_int(x.ctx, s, "next", -1);
     seg.duration = attr_double(x.ctx, s, "duration", seg.kind == "mvnull" ? -1 : 0);
@@ -28,34 +124,47 @@ MotionSegment read_segment(const CaseXml& x, const Elem* s, int& id, int& next) 
         const Elem* k = child(s, tag);
         return k ? attr_vec3(x.ctx, k, def) : def;
     };
-    if (seg.kind == "mvnull") {
-        for_children(x.ctx, s, {}, [](const Elem*) {});
-    } else if (seg.kind == "wait") {
-        for_children(x.ctx, s, {}, [](const Elem*) {});
-    } else if (seg.kind == "mvrect") {
-        for_children(x.ctx, s, {"vel"}, [](const Elem*) {});
+    const std::string& k = seg.kind;
+    auto known = [&](std::initializer_list<const char*> tags) { for_children(x.ctx, s, tags, [](const Elem*) {}); };
+    if (k == "mvnull" || k == "wait") {
+        no_children(x, s);
+    } else if (k == "mvrect") {
+        known({"vel"});
         seg.velocity = vec_of("vel");
-    } else if (seg.kind == "mvrectace") {
-        for_children(x.ctx, s, {"velini", "ace"}, [](const Elem*) {});
+    } else if (k == "mvrectace") {
+        // Without velini the segment starts at the previous one's velocity (DualSPHysics).
+        known({"velini", "ace"});
+        seg.vel_prev = !child(s, "velini");
         seg.velocity = vec_of("velini");
         seg.acceleration = vec_of("ace");
-    } else if (seg.kind == "mvrot") {
-        for_children(x.ctx, s, {"vel", "axisp1", "axisp2"}, [](const Elem*) {});
-        const Elem* v = req_child(x.ctx, s, "vel");
-        seg.ang_velocity = req_double(x.ctx, v, "ang") * (radians(x, s) ? 180.0 / kPi : 1.0);
-        seg.axis_p1 = attr_vec3(x.ctx, req_child(x.ctx, s, "axisp1"));
-        seg.axis_p2 = attr_vec3(x.ctx, req_child(x.ctx, s, "axisp2"));
-        if ((seg.axis_p2 - seg.axis_p1).norm() == 0) fail(x.ctx, s, "axisp1 and axisp2 coincide");
-    } else if (seg.kind == "mvrectsinu") {
-        for_children(x.ctx, s, {"freq", "ampl", "phase"}, [](const Elem*) {});
+    } else if (k == "mvrot" || k == "mvcir") {
+        k == "mvrot" ? known({"vel", "axisp1", "axisp2"}) : known({"vel", "ref", "axisp1", "axisp2"});
+        read_turn(x, s, seg);
+    } else if (k == "mvrotace" || k == "mvcirace") {
+        k == "mvrotace" ? known({"ace", "velini", "axisp1", "axisp2"})
+                        : known({"ace", "velini", "ref", "axisp1", "axisp2"});
+        read_turn(x, s, seg);
+    } else if (k == "mvrectsinu") {
+        known({"freq", "ampl", "phase"});
         seg.freq = vec_of("freq");
         seg.ampl = vec_of("ampl");
+        seg.phase_prev = !child(s, "phase");
         seg.phase = vec_of("phase");
         // Stored in radians; phase_in_deg tells what the XML said.
         seg.phase_in_deg = !radians(x, s);
         if (seg.phase_in_deg) seg.phase *= kPi / 180.0;
+    } else if (k == "mvrotsinu" || k == "mvcirsinu") {
+        k == "mvrotsinu" ? known({"freq", "ampl", "phase", "axisp1", "axisp2"})
+                         : known({"freq", "ampl", "phase", "ref", "axisp1", "axisp2"});
+        read_turn_sinu(x, s, seg);
+    } else if (k == "mvrectfile") {
+        known({"file"});
+        read_rect_file(x, s, seg);
+    } else if (k == "mvrotfile") {
+        known({"file", "axisp1", "axisp2"});
+        read_rot_file(x, s, seg);
     } else {
-        fail(x.ctx, s, "unsupported motion (expected mvnull, wait, mvrect, mvrectace, mvrot or mvrectsinu)");
+        fail(x.ctx, s, "unsupported motion");
     }
     return seg;
 }
@@ -71,7 +180,11 @@ void read_motion(CaseXml& x, const Elem* e, CaseModel& m) {
         double start = 0;
         std::map<int, int> index_of;  // segment id -> index
         std::vector<int> next_ids;
-        for_children(x.ctx, o, {"begin", "mvnull", "wait", "mvrect", "mvrectace", "mvrot", "mvrectsinu"},
+        // mvfile and mvpredef: DualSPHysics' older names of mvrectfile.
+        for_children(x.ctx, o,
+                     {"begin", "mvnull", "wait", "mvrect", "mvrectace", "mvrot", "mvrotace", "mvcir",
+                      "mvcirace", "mvrectsinu", "mvrotsinu", "mvcirsinu", "mvrectfile", "mvfile",
+                      "mvpredef", "mvrotfile"},
                      [&](const Elem* s) {
                          if (std::string(s->Name()) == "begin") {
                              begin_id = attr_int(x.ctx, s, "mov", -1);

@@ -58,6 +58,11 @@ std::vector<Rule> make_rules() {
         {"casedef/initials/densitymesh", Use::Refused, "not supported: Surge applies <velocity> and <moverandom>"},
         {"casedef/initials/move", Use::Refused, "not supported: Surge applies <velocity> and <moverandom>"},
         {"casedef/initials/rotateaxis", Use::Refused, "not supported: Surge applies <velocity> and <moverandom>"},
+        // motion: the Euler-angle file motions are not read yet
+        {"casedef/motion/objreal/mvrotadvfile", Use::Refused,
+         "not supported: Euler-angle rotations from a file; Surge reads mvrotfile (angle about one axis) and mvrectfile"},
+        {"casedef/motion/objreal/mvpathfile", Use::Refused,
+         "not supported: positions and Euler angles from a file; Surge reads mvrectfile and mvrotfile"},
         // normals: read, each option replaced by normals from the geometry
         {"casedef/normals", Use::Differs, "read; Surge computes the mDBC normals from the drawn geometry, each option below says what it does instead"},
         {"casedef/normals/norgeometry", Use::Differs,

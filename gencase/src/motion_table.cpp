@@ -1,0 +1,68 @@
+#include "motion_table.hpp"
+
+#include "surge/core/errors.hpp"
+
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+namespace surge::gencase {
+namespace {
+
+// The row's values: text split on spaces, tabs, ',' and ';'.
+std::vector<std::string> split_row(const std::string& line) {
+    std::string t = line;
+    for (char& c : t)
+        if (c == ',' || c == ';' || c == '\t' || c == '\r') c = ' ';
+    std::istringstream in(t);
+    std::vector<std::string> out;
+    for (std::string w; in >> w;) out.push_back(w);
+    return out;
+}
+
+bool skipped(const std::vector<std::string>& row) { return row.empty() || row[0][0] == '#'; }
+
+}  // namespace
+
+MotionTable read_motion_table(const std::string& path, const std::string& shown_name,
+                              const std::string& element, int fields, int time_col,
+                              const std::vector<int>& wanted) {
+    std::ifstream in(path);
+    if (!in) throw InputError(shown_name, 0, element, "cannot open the motion data file");
+    MotionTable t;
+    int line_no = 0;
+    auto fail = [&](const std::string& why) { throw InputError(shown_name, line_no, element, why); };
+    auto number = [&](const std::vector<std::string>& row, int col) {
+        char* end = nullptr;
+        const double v = std::strtod(row[std::size_t(col)].c_str(), &end);
+        if (end != row[std::size_t(col)].c_str() + row[std::size_t(col)].size() || !std::isfinite(v))
+            fail("column " + std::to_string(col) + " is '" + shown(row[std::size_t(col)], 40) +
+                 "', expected a finite number (a header line must start with #)");
+        return v;
+    };
+    for (std::string line; std::getline(in, line);) {
+        ++line_no;
+        const std::vector<std::string> row = split_row(line);
+        if (skipped(row)) continue;
+        if (int(row.size()) < fields)
+            fail("a row of " + std::to_string(row.size()) + " values, expected fields=" +
+                 std::to_string(fields));
+        const double time = number(row, time_col);
+        if (!t.time.empty() && !(time > t.time.back()))
+            fail("time " + shown(row[std::size_t(time_col)], 40) +
+                 " is not after the previous row's (times must increase)");
+        t.time.push_back(time);
+        std::vector<double> v;
+        for (int c : wanted) v.push_back(number(row, c));
+        t.values.push_back(std::move(v));
+    }
+    if (in.bad()) fail("read error");
+    if (t.time.size() < 2) {
+        line_no = 0;
+        fail("has " + std::to_string(t.time.size()) + " data rows, expected at least two times");
+    }
+    return t;
+}
+
+}  // namespace surge::gencase
