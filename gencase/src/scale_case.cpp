@@ -35,7 +35,7 @@ using tinyxml2::XMLElement;
 
 // What a number is. Accel (gravity, mvrectace@ace) and None keep their value under
 // Froude scaling; Text is never a number (names, keywords, flags).
-enum class Dim { Text, None, Accel, Length, Time, Velocity, AngVel, Freq, Mass, Inertia, Pressure, Path, Domain };
+enum class Dim { Text, None, Accel, Length, Time, Velocity, AngVel, AngAccel, Freq, Mass, Inertia, Pressure, Path, Domain };
 
 struct Attr {
     const char* name;
@@ -47,6 +47,7 @@ enum class Special {
     AutoGated,  // value scales only when auto="false" (hswl, speedsystem, ...; auto defaults to true)
     Parameter,  // execution/parameters/parameter: the dimension of value depends on key
     StlScale,   // drawfilestl: drawscale x S (added when absent)
+    DataFile,   // mvrectfile, mvrotfile: the numbers are in a data file surge scale does not rewrite
 };
 
 struct Rule {
@@ -60,6 +61,7 @@ struct Rule {
 std::vector<Attr> xyz(Dim d) { return {{"x", d}, {"y", d}, {"z", d}}; }
 Rule value(const char* name, Dim d) { return {name, {{"value", d}}, {}}; }
 Rule vec(const char* name, Dim d) { return {name, xyz(d), {}}; }
+Rule value_v(const char* name, Dim d) { return {name, {{"v", d}}, {}}; }
 Rule gated(const char* name, Dim d) { return {name, {{"value", d}, {"auto", Dim::Text}}, {}, Special::AutoGated}; }
 
 // Segment attributes shared by every motion (id, next: integers; duration: a time).
@@ -124,13 +126,29 @@ std::vector<Rule> mainlist_rules() {
 
 std::vector<Rule> motion_rules() {
     auto seg = [](const char* name, std::vector<Rule> kids) { return Rule{name, segment_attrs(), std::move(kids)}; };
+    // Rotations and circles: their rate children, the axis, and for circles the ref point.
+    auto turn = [](std::vector<Rule> kids, bool circle) {
+        kids.push_back(vec("axisp1", Dim::Length));
+        kids.push_back(vec("axisp2", Dim::Length));
+        if (circle) kids.push_back(vec("ref", Dim::Length));
+        return kids;
+    };
+    const std::vector<Rule> ace = {{"ace", {{"ang", Dim::AngAccel}}, {}}, {"velini", {{"ang", Dim::AngVel}}, {}}};
+    const std::vector<Rule> sinu = {value_v("freq", Dim::Freq), value_v("ampl", Dim::None), value_v("phase", Dim::None)};
+    auto file = [](const char* name) { return Rule{name, segment_attrs(), {}, Special::DataFile}; };
     return {{"objreal",
              {{"ref", Dim::None}},
              {{"begin", {{"mov", Dim::None}, {"start", Dim::Time}, {"finish", Dim::Time}}, {}},
               seg("mvnull", {}), seg("wait", {}), seg("mvrect", {vec("vel", Dim::Velocity)}),
               seg("mvrectace", {vec("velini", Dim::Velocity), vec("ace", Dim::Accel)}),
-              seg("mvrot", {{"vel", {{"ang", Dim::AngVel}}, {}}, vec("axisp1", Dim::Length), vec("axisp2", Dim::Length)}),
-              seg("mvrectsinu", {vec("freq", Dim::Freq), vec("ampl", Dim::Length), vec("phase", Dim::None)})}}};
+              seg("mvrot", turn({{"vel", {{"ang", Dim::AngVel}}, {}}}, false)),
+              seg("mvrotace", turn(ace, false)),
+              seg("mvcir", turn({{"vel", {{"ang", Dim::AngVel}}, {}}}, true)),
+              seg("mvcirace", turn(ace, true)),
+              seg("mvrectsinu", {vec("freq", Dim::Freq), vec("ampl", Dim::Length), vec("phase", Dim::None)}),
+              // ampl and phase are angles
+              seg("mvrotsinu", turn(sinu, false)), seg("mvcirsinu", turn(sinu, true)),
+              file("mvrectfile"), file("mvfile"), file("mvpredef"), file("mvrotfile")}}};
 }
 
 std::vector<Rule> casedef_rules() {
@@ -304,6 +322,7 @@ public:
             case Dim::Velocity: return r;
             case Dim::AngVel:
             case Dim::Freq: return 1 / r;
+            case Dim::AngAccel: return 1 / s_;
             case Dim::Mass: return std::pow(s_, dim_);        // per unit width in 2-D
             case Dim::Inertia: return std::pow(s_, dim_ + 2);  // mass x length^2
             default: return 1;
@@ -315,6 +334,9 @@ public:
             walk_parameter(e);
             return;
         }
+        if (r.special == Special::DataFile)
+            fail(e, "surge scale does not rewrite motion data files (their times x sqrt(S), positions x S); "
+                    "scale the file's columns and the case by hand");
         const bool gated_off = r.special == Special::AutoGated && auto_on(e);
         for (const tinyxml2::XMLAttribute* a = e->FirstAttribute(); a; a = a->Next()) {
             if (is_note_attr(a->Name())) continue;

@@ -556,3 +556,45 @@ TEST(Scale, UnknownNumbersAreErrorsNamingFileLineAndElement) {
     EXPECT_STREQ(note->Attribute("author"), "me");
     EXPECT_STREQ(note->GetText(), "see the report");
 }
+
+// The other objreal motions (issue 16), scaled by S = 4: angular rates x 1/2, angular
+// accelerations x 1/4 (1/T^2), axis and ref points x 4, durations x 2; the sinusoids'
+// amplitudes and phases are angles, unchanged. A file motion is refused: its numbers are
+// in the data file, which surge scale does not rewrite.
+TEST(Scale, RotationAndCircleMotionsScaleAsTheirDimensions) {
+    TempDir d;
+    const std::string extra = R"(
+                <mvrotace id="4" duration="0.5" next="5"><ace ang="8" /><velini ang="6" /><axisp1 x="0.1" y="-1" z="0.2" /><axisp2 x="0.1" y="1" z="0.2" /></mvrotace>
+                <mvcirace id="5" duration="0.5" next="6"><ace ang="-4" /><ref x="0.3" y="0" z="0.1" /><axisp1 x="0.1" y="-1" z="0.2" /><axisp2 x="0.1" y="1" z="0.2" /></mvcirace>
+                <mvcirsinu id="6" duration="1"><freq v="2" /><ampl v="30" /><phase v="45" /><ref x="0.3" y="0" z="0.1" /><axisp1 x="0.1" y="-1" z="0.2" /><axisp2 x="0.1" y="1" z="0.2" /></mvcirsinu>)";
+    std::string text = kHandXml;
+    const std::string anchor = "</mvrectsinu>";
+    text.insert(text.find(anchor) + anchor.size(), extra);
+    surge::test::write_file(d / "in.xml", text);
+    const auto r = scale(d / "in.xml", "4", d / "out.xml");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    tinyxml2::XMLDocument doc;
+    ASSERT_EQ(doc.LoadFile((d / "out.xml").string().c_str()), tinyxml2::XML_SUCCESS);
+    const XMLElement* o = doc.RootElement()->FirstChildElement("casedef")->FirstChildElement("motion")->FirstChildElement("objreal");
+    const XMLElement* rotace = o->FirstChildElement("mvrotace");
+    const XMLElement* cirace = o->FirstChildElement("mvcirace");
+    const XMLElement* cirsinu = o->FirstChildElement("mvcirsinu");
+    EXPECT_DOUBLE_EQ(rotace->DoubleAttribute("duration"), 1.0);
+    EXPECT_DOUBLE_EQ(rotace->FirstChildElement("ace")->DoubleAttribute("ang"), 2.0);
+    EXPECT_DOUBLE_EQ(rotace->FirstChildElement("velini")->DoubleAttribute("ang"), 3.0);
+    EXPECT_DOUBLE_EQ(rotace->FirstChildElement("axisp1")->DoubleAttribute("z"), 0.8);
+    EXPECT_DOUBLE_EQ(cirace->FirstChildElement("ace")->DoubleAttribute("ang"), -1.0);
+    EXPECT_DOUBLE_EQ(cirace->FirstChildElement("ref")->DoubleAttribute("x"), 1.2);
+    EXPECT_DOUBLE_EQ(cirsinu->FirstChildElement("freq")->DoubleAttribute("v"), 1.0);
+    EXPECT_DOUBLE_EQ(cirsinu->FirstChildElement("ampl")->DoubleAttribute("v"), 30.0);
+    EXPECT_DOUBLE_EQ(cirsinu->FirstChildElement("phase")->DoubleAttribute("v"), 45.0);
+    // A file motion: refused, naming the element and line, no output.
+    std::string with_file = kHandXml;
+    with_file.insert(with_file.find(anchor) + anchor.size(),
+                     "\n                <mvrectfile id=\"4\" duration=\"1\"><file name=\"m.csv\" fields=\"2\" fieldtime=\"0\" fieldx=\"1\" /></mvrectfile>");
+    surge::test::write_file(d / "file.xml", with_file);
+    const auto f = scale(d / "file.xml", "4", d / "out2.xml");
+    EXPECT_NE(f.exit_code, 0);
+    EXPECT_NE(f.output.find("<mvrectfile>: surge scale does not rewrite motion data files"), std::string::npos) << f.output;
+    EXPECT_FALSE(fs::exists(d / "out2.xml"));
+}
