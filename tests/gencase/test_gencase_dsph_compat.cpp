@@ -12,6 +12,8 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
+
 #include <cmath>
 #include <cctype>
 #include <regex>
@@ -20,6 +22,7 @@
 namespace {
 namespace fs = std::filesystem;
 using surge::ParticleType;
+using surge::Vec3;
 
 fs::path case_file(const std::string& name) { return surge::test::source_dir() / "tests/gencase/cases" / name; }
 
@@ -537,4 +540,48 @@ TEST(GencaseDsphCompat, ScaleKeepsRelativeWeightAndMkLists) {
     ASSERT_EQ(m.floatings.size(), 4u);
     EXPECT_EQ(m.floatings[0].particle_count, 36u);
     EXPECT_NEAR(m.floatings[0].mass, 500 * 36 * 0.04 * 0.04, 1e-9);
+}
+
+// CaseMovingBodies_Def.xml: a dam break with a flap swinging by mvrotsinu (after a 5 ms
+// wait) and a block following CaseMovingBodies_motion.csv (mvrectfile). The run's last part
+// file holds every moving particle where the closed-form pose puts its initial position:
+// flap: a turn by 10 deg sin(2 pi 4 (t - 0.005)) about +y through (0.72, 0, 0.06); block:
+// the file's (x, z) at t, linear between the rows at 0.01 and 0.05 s. Positions are doubles
+// computed as R r0 + T from the same formula, so they agree to round-off (1e-12 m); the
+// velocities are stored as float (7 digits: 1e-6 m/s on speeds below 0.1 m/s).
+TEST(GencaseDsphCompat, MovingBodiesFollowRotSinuAndRectFile) {
+    surge::test::TempDir d;
+    const fs::path out = gencase_and_run(d, case_file("CaseMovingBodies_Def.xml"), "0.03", "0.01");
+    const surge::CaseModel m = surge::read_case_file((out / "case.h5").string());
+    ASSERT_EQ(m.motions.size(), 2u);
+    EXPECT_EQ(m.motions[1].segments.back().sample_time.size(), 3u);  // the rows are in the case
+    const auto f = surge::h5::File::open_read((out / "out/part_0003.h5").string());
+    const double t = f.attr_double("/", "time");
+    ASSERT_NEAR(t, 0.03, 1e-3);
+    const auto id = f.read<std::uint32_t>("/particles/id");
+    const auto pos = f.read<double>("/particles/pos", 3);
+    const auto vel = f.read<float>("/particles/vel", 3);
+    const auto mk = f.read<std::uint16_t>("/particles/mk");
+    const int mk_flap = m.mkboundfirst + 1, mk_block = m.mkboundfirst + 2;
+    const double om = 2 * M_PI * 4, amp = 10 * M_PI / 180, tau = t - 0.005;
+    const Eigen::Matrix3d rot = Eigen::AngleAxisd(amp * std::sin(om * tau), Vec3::UnitY()).toRotationMatrix();
+    const Vec3 axis(0.72, 0, 0.06), w = amp * om * std::cos(om * tau) * Vec3::UnitY();
+    const double s = (t - 0.01) / 0.04;
+    const Vec3 shift(0.004 + s * 0.006, 0, -0.006 * s), block_vel(0.006 / 0.04, 0, -0.006 / 0.04);
+    std::size_t nflap = 0, nblock = 0;
+    for (std::size_t i = 0; i < id.size(); ++i) {
+        if (mk[i] != mk_flap && mk[i] != mk_block) continue;
+        const Vec3 r0 = m.particles.position(id[i]);  // ids are the case's indices
+        ASSERT_EQ(m.particles.mk[id[i]], mk[i]);
+        const Vec3 r(pos[3 * i], pos[3 * i + 1], pos[3 * i + 2]), v(vel[3 * i], vel[3 * i + 1], vel[3 * i + 2]);
+        const bool flap = mk[i] == mk_flap;
+        const Vec3 want = flap ? Vec3(rot * (r0 - axis) + axis) : Vec3(r0 + shift);
+        const Vec3 want_v = flap ? Vec3(w.cross(r - axis)) : block_vel;
+        EXPECT_LT((r - want).norm(), 1e-12) << "mk " << mk[i] << " id " << id[i];
+        EXPECT_LT((v - want_v).norm(), 1e-6) << "mk " << mk[i] << " id " << id[i];
+        ++(flap ? nflap : nblock);
+    }
+    // 3 x 11 flap particles (0.04 and 0.2 m at dp 0.02), 4 x 4 block particles.
+    EXPECT_EQ(nflap, 33u);
+    EXPECT_EQ(nblock, 16u);
 }

@@ -187,3 +187,19 @@ TEST(GencaseMotion, EulerAngleFileMotionsAreStillRefusedWithTheirReason) {
         EXPECT_NE(e.find(std::string("<") + k + ">: not supported"), std::string::npos) << e;
     }
 }
+
+TEST(GencaseMotion, CheckListsTheNewMotionsAsUsedAndTheEulerOnesAsRefused) {
+    surge::test::TempDir d;
+    surge::test::write_file(d / "m.csv", "0 0 0\n1 0.1 0.2\n");
+    surge::test::write_file(d / "c_Def.xml", with_motion(R"(
+    <mvcirsinu id="1" duration="1" next="2"><freq v="1" /><ampl v="10" /><ref x="1" y="0" z="1" /><axisp1 x="0" y="0" z="0" /><axisp2 x="0" y="1" z="0" /></mvcirsinu>
+    <mvrectfile id="2" duration="1"><file name="m.csv" fields="3" fieldtime="0" fieldx="1" fieldz="2" /></mvrectfile>
+    <mvpathfile id="3" duration="1"><file name="p.dat" /></mvpathfile>)"));
+    const auto r = surge::test::run_surge("gencase --check '" + (d / "c_Def.xml").string() + "'");
+    EXPECT_EQ(r.exit_code, 1) << r.output;  // something is refused
+    for (const char* used : {"casedef/motion/objreal/mvcirsinu/ampl@v=\"10\"", "casedef/motion/objreal/mvcirsinu/ref",
+                             "casedef/motion/objreal/mvrectfile/file@fieldz=\"2\""})
+        EXPECT_NE(r.output.find(std::string("used              ") + used), std::string::npos) << used << "\n" << r.output;
+    EXPECT_NE(r.output.find("refused           casedef/motion/objreal/mvpathfile  -- not supported"), std::string::npos)
+        << r.output;
+}
