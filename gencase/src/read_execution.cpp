@@ -218,13 +218,37 @@ void read_gauges(CaseXml& x, const Elem* e, CaseModel& m) {
     });
 }
 
+// <collision activate> (DualSPHysics 5.4, _FmtXML_Chrono.xml): the contacts between
+// bodies. Surge's contacts are ODE's rigid ones, Chrono's NSC (contactmethod 0, the
+// default); SMC (1, elastic contacts from Young's modulus) runs as rigid contacts, with a
+// note. Contacts cannot be switched off in Surge: activate="false" is refused.
+void read_collision(CaseXml& x, const Elem* k, CaseModel& m) {
+    if (!attr_bool(x.ctx, k, "activate", true))
+        fail(x.ctx, k, "collision activate=\"false\" (bodies without contacts) is not supported: Surge always "
+                       "computes body contacts (expected activate=\"true\", or remove the element)");
+    for_children(x.ctx, k, {"distancedp", "contactmethod"}, [&](const Elem* c) {
+        if (std::string(c->Name()) == "distancedp") {
+            m.contact.distancedp = value_of(x.ctx, c);
+            return;
+        }
+        const int method = attr_int(x.ctx, c, "value", 0);
+        if (method != 0 && method != 1)
+            fail(x.ctx, c, "contactmethod must be 0 (NSC) or 1 (SMC) (got " + std::to_string(method) + ")");
+        if (method == 1)
+            x.notes.push_back("chrono collision contactmethod 1 (SMC, elastic contacts): Surge's contacts are "
+                              "rigid (ODE), as Chrono's NSC; Young_Modulus and PoissonRatio are not used");
+    });
+}
+
 void read_chrono(CaseXml& x, const Elem* e, CaseModel& m) {
-    for_children(x.ctx, e, {"savedata", "schemescale", "collisiondp", "distancedp", "bodyfixed",
+    for_children(x.ctx, e, {"savedata", "schemescale", "collisiondp", "distancedp", "collision", "bodyfixed",
                             "bodyfloating", "bodymoving"},
                  [&](const Elem* k) {
                      const std::string n = k->Name();
                      if (n == "distancedp" || n == "collisiondp") {
                          m.contact.distancedp = value_of(x.ctx, k);
+                     } else if (n == "collision") {
+                         read_collision(x, k, m);
                      } else if (n.rfind("body", 0) == 0) {
                          Material mat;
                          if (has_attr(k, "Kfric")) mat.kfric = req_double(x.ctx, k, "Kfric");

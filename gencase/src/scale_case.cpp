@@ -236,6 +236,7 @@ std::vector<Rule> execution_rules() {
           {"chrono",
            {},
            {value("savedata", Dim::Time), value("schemescale", Dim::None), value("collisiondp", Dim::None),
+            {"collision", {{"activate", Dim::Text}}, {value("distancedp", Dim::None), value("contactmethod", Dim::None)}},
             value("distancedp", Dim::None), material_rule("bodyfixed", body), material_rule("bodyfloating", body),
             material_rule("bodymoving", body)}},
           {"surge", {}, {}}}},

@@ -80,6 +80,8 @@ std::vector<Rule> make_rules() {
         // execution
         {"execution/special/chrono/savedata", Use::Ignored, "Chrono's CSV output; Surge writes out/floating.csv"},
         {"execution/special/chrono/schemescale", Use::Ignored, "scale of Chrono's scheme output; no effect in Surge"},
+        {"execution/special/chrono/collision/contactmethod", Use::Differs,
+         "0 (NSC) is Surge's rigid ODE contacts; 1 (SMC) also runs as rigid contacts, with a note"},
         {"execution/special/wavepaddles/piston_solitary/savemotion", Use::Ignored, "DualSPHysics' motion output; no effect in Surge"},
         {"execution/special/wavepaddles/piston/savemotion", Use::Ignored, "DualSPHysics' motion output; no effect in Surge"},
         {"execution/special/wavepaddles/piston/ramp", Use::Differs, "a linear gain over the first ramp periods (Surge's reading of DualSPHysics' ramp, docs/waves.md)"},

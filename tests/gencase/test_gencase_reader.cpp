@@ -365,3 +365,34 @@ TEST(GencaseReader, MaxZGauge) {
         EXPECT_GT(e.line(), 0);
     }
 }
+
+// <chrono><collision> as DualSPHysics 5.4 writes it: distancedp read (into the contact
+// settings), contactmethod 0 used, 1 run as rigid contacts with a note, activate="false"
+// refused on its line.
+TEST(GencaseReader, ChronoCollision) {
+    surge::test::TempDir d;
+    const auto m = gen(d, tank("", R"(<special><chrono><collision activate="true">
+        <distancedp value="0.3" /><contactmethod value="0" /></collision></chrono></special>)"));
+    EXPECT_EQ(m.contact.distancedp, 0.3);
+    surge::test::TempDir d1;
+    surge::test::write_file(d1 / "c.xml", tank("", R"(<special><chrono><collision>
+        <contactmethod value="1" /></collision></chrono></special>)"));
+    surge::gencase::GenStats st;
+    surge::gencase::generate_case((d1 / "c.xml").string(), {}, &st);
+    bool noted = false;
+    for (const auto& n : st.notes) noted = noted || n.find("contactmethod 1 (SMC") != std::string::npos;
+    EXPECT_TRUE(noted);
+    const std::pair<std::string, std::string> bad[] = {
+        {R"(<collision activate="false" />)", "collision activate=\"false\" (bodies without contacts) is not supported"},
+        {R"(<collision><contactmethod value="2" /></collision>)", "contactmethod must be 0 (NSC) or 1 (SMC)"}};
+    for (const auto& [chrono, what] : bad) {
+        surge::test::TempDir db;
+        try {
+            gen(db, tank("", "<special><chrono>" + chrono + "</chrono></special>"));
+            ADD_FAILURE() << "accepted: " << chrono;
+        } catch (const surge::InputError& e) {
+            EXPECT_GT(e.line(), 0);
+            EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
+        }
+    }
+}
