@@ -5,6 +5,7 @@
 #include "surge/solver/waves/piston_regular.hpp"
 
 #include <algorithm>
+#include <iterator>
 
 #include <cmath>
 
@@ -171,12 +172,21 @@ void apply_segment(const MotionSegment& s, double tau, Chain& ch) {
     }
 }
 
+// The kinds apply_segment runs, in the order the error message lists them.
+constexpr const char* kKinds[] = {"mvnull", "wait", "mvrect", "mvrectace", "mvrot", "mvrotace",
+                                  "mvcir", "mvcirace", "mvrectsinu", "mvrotsinu", "mvcirsinu",
+                                  "mvrectfile", "mvrotfile"};
+
 bool known_kind(const std::string& k) {
-    for (const char* n : {"mvnull", "wait", "mvrect", "mvrectace", "mvrot", "mvrotace", "mvcir",
-                          "mvcirace", "mvrectsinu", "mvrotsinu", "mvcirsinu", "mvrectfile",
-                          "mvrotfile"})
-        if (k == n) return true;
-    return false;
+    return std::find(std::begin(kKinds), std::end(kKinds), k) != std::end(kKinds);
+}
+
+// "mvnull, wait, ..., mvrectfile or mvrotfile"
+std::string kinds_listed() {
+    std::string out;
+    const std::size_t n = std::size(kKinds);
+    for (std::size_t i = 0; i < n; ++i) out += (i == 0 ? "" : i + 1 == n ? " or " : ", ") + std::string(kKinds[i]);
+    return out;
 }
 
 // A file motion needs at least two rows of increasing times (gencase checks the file).
@@ -194,10 +204,7 @@ ImposedMotion::ImposedMotion(const MotionGroup& group, std::vector<int> mks)
     const std::string where = "casedef/motion objreal ref=" + std::to_string(group_.ref) + ": motion '";
     for (const auto& s : group_.segments) {
         if (!known_kind(s.kind))
-            throw RunError(where + s.kind +
-                           "' is not supported (expected mvnull, wait, mvrect, mvrectace, mvrot, "
-                           "mvrotace, mvcir, mvcirace, mvrectsinu, mvrotsinu, mvcirsinu, "
-                           "mvrectfile or mvrotfile)");
+            throw RunError(where + s.kind + "' is not supported (expected " + kinds_listed() + ")");
         if (!table_ok(s))
             throw RunError(where + s.kind + "' has no table of at least two rows in the case");
     }

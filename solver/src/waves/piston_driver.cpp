@@ -30,14 +30,8 @@ SolitaryPaddle make_paddle(const PistonSolitary& p, double height, double g) {
 
 PistonSolitaryDriver::PistonSolitaryDriver(const PistonSolitary& p, double gravity,
                                            std::vector<int> mks)
-    : mkbound_(p.mkbound), mks_(std::move(mks)) {
-    if (!(p.pistondir.norm() > 0))
-        throw RunError("piston_solitary mkbound " + std::to_string(p.mkbound) +
-                       ": pistondir is zero");
-    if (!(p.durationcoef > 0))
-        throw RunError("piston_solitary mkbound " + std::to_string(p.mkbound) +
-                       ": durationcoef must be positive");
-    dir_ = p.pistondir.normalized();
+    : PistonPoseDriver("piston_solitary", p.mkbound, p.pistondir, std::move(mks)) {
+    if (!(p.durationcoef > 0)) throw RunError(where() + ": durationcoef must be positive");
     waves_.push_back({p.start, make_paddle(p, p.waveheight, gravity)});
     for (const auto& w : p.extra_waves) {
         if (!(w.startcoef > 0))
@@ -72,17 +66,6 @@ double PistonSolitaryDriver::end_time() const {
     double e = 0;
     for (const auto& w : waves_) e = std::max(e, w.start + w.paddle.duration());
     return e;
-}
-
-RigidPose PistonSolitaryDriver::pose(double t) const {
-    RigidPose p;
-    p.trans = displacement(t) * dir_;
-    p.lin_vel = velocity(t) * dir_;
-    return p;
-}
-
-std::string PistonSolitaryDriver::name() const {
-    return "piston_solitary mkbound=" + std::to_string(mkbound_);
 }
 
 double piston_face_position(const CaseModel& model, const PistonSolitary& p) {

@@ -27,21 +27,7 @@ RegularPaddle regular_paddle(const PistonRegular& p, double gravity) {
 
 PistonRegularDriver::PistonRegularDriver(const PistonRegular& p, double gravity,
                                          std::vector<int> mks)
-    : paddle_(regular_paddle(p, gravity)), mkbound_(p.mkbound), mks_(std::move(mks)) {
-    if (!(p.pistondir.norm() > 0))
-        throw RunError("piston mkbound " + std::to_string(p.mkbound) + ": pistondir is zero");
-    dir_ = p.pistondir.normalized();
-}
-
-RigidPose PistonRegularDriver::pose(double t) const {
-    RigidPose p;
-    p.trans = paddle_.displacement(t) * dir_;
-    p.lin_vel = paddle_.velocity(t) * dir_;
-    return p;
-}
-
-std::string PistonRegularDriver::name() const {
-    return "piston mkbound=" + std::to_string(mkbound_);
-}
+    : PistonPoseDriver("piston", p.mkbound, p.pistondir, std::move(mks)),
+      paddle_(regular_paddle(p, gravity)) {}
 
 }  // namespace surge::solver

@@ -1,7 +1,6 @@
 // Piston wavemaker for solitary waves (execution/special/wavepaddles/piston_solitary) as a
-// PoseDriver: a pure translation along pistondir,
-//     T(t) = X(t) dir,   v = dX/dt dir,   R = I,
-// with X(t) the Goring (1978) trajectory of solitary_paddle.hpp, started at `start`.
+// PistonPoseDriver (a translation along pistondir, piston_pose.hpp) with X(t) the Goring
+// (1978) trajectory of solitary_paddle.hpp, started at `start`.
 //
 // Several waves (DualSPHysics `waves`, `startcoefN`, `waveheightN`), as we read the
 // DualSPHysics XML documentation (the source was not available to us): wave n has its
@@ -14,7 +13,7 @@
 // after the other; < 1: they overlap and their paddle velocities add).
 #pragma once
 
-#include "surge/solver/waves/motion.hpp"
+#include "surge/solver/waves/piston_pose.hpp"
 #include "surge/solver/waves/solitary_paddle.hpp"
 
 #include <string>
@@ -22,25 +21,20 @@
 
 namespace surge::solver {
 
-class PistonSolitaryDriver : public PoseDriver {
+class PistonSolitaryDriver : public PistonPoseDriver {
 public:
     // `mks`: absolute mk values of the piston's particles. Throws RunError for a
     // non-physical piston (depth, height, theory, zero direction).
     PistonSolitaryDriver(const PistonSolitary& p, double gravity, std::vector<int> mks);
-    const std::vector<int>& mks() const override { return mks_; }
-    RigidPose pose(double t) const override;
-    std::string name() const override;
 
-    // Displacement along pistondir from the rest position, and its rate, at time t.
-    double displacement(double t) const;
-    double velocity(double t) const;
+    double displacement(double t) const override;
+    double velocity(double t) const override;
     // Theoretical elevation of the wave train at distance d in front of the piston's rest
     // position: the sum of H_n sech^2(k_n (c_n (t - t_n) - d - lambda_n)) (each wave
     // as if alone; the waves are only a linear superposition far apart).
     double elevation(double t, double d) const;
     // When the last wave's motion ends.
     double end_time() const;
-    const Vec3& direction() const { return dir_; }
 
     struct Wave {
         double start = 0;
@@ -50,9 +44,6 @@ public:
 
 private:
     std::vector<Wave> waves_;
-    Vec3 dir_{1, 0, 0};
-    int mkbound_ = 0;
-    std::vector<int> mks_;
 };
 
 // Rest position of the piston's wet face along pistondir: the largest r . dir over its
