@@ -52,6 +52,11 @@ NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(PistonRegular, mkbound, start, d
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(DampingZone, limitmin, limitmax, overlimit, redumax,
                                                 factorxyz, has_domain, domain_xy, domain_zmin,
                                                 domain_zmax)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(DampingBox, limitmin_ini, limitmin_end, limitmax_ini,
+                                                limitmax_end, overlimit, redumax, factorxyz, left, right,
+                                                front, back, bottom, top)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(DampingCylinder, point1, point2, radius_min, radius_max,
+                                                overlimit, redumax, factorxyz)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(FloatingBody, mkbound, name, mass, rhopbody, center,
                                                 inertia, translation_dof, rotation_dof, linvelini,
                                                 angvelini, kfric, sfric, restitution, shape,
@@ -62,7 +67,7 @@ NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(ContactSettings::Material, mkbou
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(ContactSettings, distancedp, materials)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(Gauge, kind, name, point0, point2, pointdp,
                                                 masslimit_coef, masslimit, distlimit, distlimit_coefh,
-                                                computedt, start, end)
+                                                computedt, start, end, mkbound)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SolidGeometry, mk, kind, center, size, rotation,
                                                 vertices, triangles)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(MkInfo, mk, mkvalue, type, count)
@@ -86,6 +91,8 @@ nlohmann::json config_to_json(const CaseModel& m) {
     j["pistons"] = m.pistons;
     j["regular_pistons"] = m.regular_pistons;
     j["damping"] = m.damping;
+    j["damping_boxes"] = m.damping_boxes;
+    j["damping_cylinders"] = m.damping_cylinders;
     j["floatings"] = m.floatings;
     j["contact"] = m.contact;
     j["gauges"] = m.gauges;
@@ -111,6 +118,8 @@ void config_from_json(const nlohmann::json& j, CaseModel& m) {
     m.pistons = j.at("pistons").get<std::vector<PistonSolitary>>();
     m.regular_pistons = j.value("regular_pistons", std::vector<PistonRegular>{});
     m.damping = j.value("damping", std::vector<DampingZone>{});
+    m.damping_boxes = j.value("damping_boxes", std::vector<DampingBox>{});
+    m.damping_cylinders = j.value("damping_cylinders", std::vector<DampingCylinder>{});
     m.floatings = j.at("floatings").get<std::vector<FloatingBody>>();
     m.contact = j.at("contact").get<ContactSettings>();
     m.gauges = j.at("gauges").get<std::vector<Gauge>>();

@@ -386,6 +386,17 @@ void build_particles(CaseXml& x, CaseModel& m, const Lattice& lat, const Geometr
     for (int mb : m.wavemaker_mkbounds())
         if (!has_mk(mb))
             throw InputError(x.ctx.file, 0, "wavepaddles", "piston mkbound " + std::to_string(mb) + " has no particles");
+    // A force gauge measures fixed or moving particles; a floating body's force is in
+    // out/floating.csv already.
+    for (const auto& [index, target] : x.force_targets) {
+        const int mb = m.gauges[index].mkbound;
+        const MkInfo* info = nullptr;
+        for (const auto& i : m.mks)
+            if (i.type != ParticleType::Fluid && i.mkvalue == mb) info = &i;
+        if (!info) xml::fail(x.ctx, target, "mkbound " + std::to_string(mb) + " has no particles (expected the mkbound of a fixed or moving solid)");
+        if (info->type == ParticleType::Floating)
+            xml::fail(x.ctx, target, "mkbound " + std::to_string(mb) + " is a floating body, whose fluid force Surge writes to out/floating.csv (expected a fixed or moving solid)");
+    }
 }
 
 }  // namespace surge::gencase

@@ -72,6 +72,7 @@ struct CaseXml {
     // options it reads but does otherwise (printed as "note:" lines, kept in the summary).
     std::vector<std::string> notes;
     std::vector<InitialOp> initials;
+    std::map<std::size_t, const xml::Elem*> force_targets;   // force gauge index -> its <target>
 };
 
 // Parses the file and reads everything except the drawing commands into model.

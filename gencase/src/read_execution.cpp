@@ -165,7 +165,10 @@ void read_gauges(CaseXml& x, const Elem* e, CaseModel& m) {
             end = attr_double(x.ctx, k, "end", end);
         }
     };
-    for_children(x.ctx, e, {"default", "swl", "velocity", "maxz"}, [&](const Elem* g) {
+    // active="false" switches the section or one gauge off (_FmtXML_Gauges.xml).
+    if (!attr_bool(x.ctx, e, "active", true)) return;
+    for_children(x.ctx, e, {"default", "swl", "velocity", "maxz", "force"}, [&](const Elem* g) {
+        if (!attr_bool(x.ctx, g, "active", true)) return;
         const std::string n = g->Name();
         if (n == "default") {
             timing(g, def_dt, def_start, def_end);
@@ -210,6 +213,13 @@ void read_gauges(CaseXml& x, const Elem* e, CaseModel& m) {
             else gg.distlimit = value_of(x.ctx, dl);
             if (!(gg.distlimit > 0 || gg.distlimit_coefh > 0))
                 fail(x.ctx, dl, "distlimit must be positive (value in m, coefdp or coefh)");
+        } else if (n == "force") {
+            // DualSPHysics' force gauge: the fluid's force on the fixed or moving particles of
+            // one mkbound (checked once the particles exist, build_particles.cpp).
+            const Elem* t = req_child(x.ctx, g, "target");
+            if (!has_attr(t, "mkbound")) fail(x.ctx, t, "missing attribute mkbound (the mkbound whose force is measured)");
+            gg.mkbound = attr_int(x.ctx, t, "mkbound", 0);
+            x.force_targets[m.gauges.size()] = t;
         } else {
             gg.point0 = req_vec3(x.ctx, req_child(x.ctx, g, "point"));
             gg.point2 = gg.point0;

@@ -1,8 +1,11 @@
 // execution/special/wavepaddles (piston_solitary, piston) and execution/special/damping
-// (dampingzone), with DualSPHysics' `active` switches on the sections and their children.
+// (dampingzone, dampingbox, dampingcylinder), with DualSPHysics' `active` switches on the
+// sections and their children.
 #include "case_reader.hpp"
 
+#include <cctype>
 #include <cstdlib>
+#include <sstream>
 #include <map>
 
 namespace surge::gencase {
@@ -120,6 +123,84 @@ void read_dampingzone(CaseXml& x, const Elem* e, CaseModel& m) {
     if (z.redumax < 0) fail(x.ctx, child(e, "redumax"), "redumax must not be negative");
     m.damping.push_back(z);
 }
+
+// The settings every absorber shares; false when `k` is none of them.
+template <class Zone>
+bool read_damping_common(CaseXml& x, const Elem* k, Zone& z) {
+    const std::string n = k->Name();
+    if (n == "overlimit") z.overlimit = value_of(x.ctx, k);
+    else if (n == "redumax") z.redumax = value_of(x.ctx, k);
+    else if (n == "factorxyz") z.factorxyz = attr_vec3(x.ctx, k, Vec3(1, 1, 1));
+    else return false;
+    if (z.overlimit < 0) fail(x.ctx, k, "overlimit must not be negative");
+    if (z.redumax < 0) fail(x.ctx, k, "redumax must not be negative");
+    return true;
+}
+
+// <directions value="all,-top,..."> as DualSPHysics reads it: words separated by commas or
+// spaces, each adding a side or, after '-', taking it away; empty or absent: all six.
+void read_box_directions(CaseXml& x, const Elem* k, DampingBox& b) {
+    std::string v = attr_str(k, "value");
+    for (char& c : v) c = (c == ',' || c == '\t') ? ' ' : char(std::tolower(static_cast<unsigned char>(c)));
+    if (v.find_first_not_of(' ') == std::string::npos) return;
+    bool* side[6] = {&b.left, &b.right, &b.front, &b.back, &b.bottom, &b.top};
+    const char* names[6] = {"left", "right", "front", "back", "bottom", "top"};
+    for (bool* s : side) *s = false;
+    std::istringstream words(v);
+    for (std::string w; words >> w;) {
+        bool add = true;
+        if (w[0] == '+' || w[0] == '-') { add = w[0] == '+'; w.erase(0, 1); }
+        bool known = false;
+        for (int i = 0; i < 6; ++i)
+            if (w == "all" || w == names[i]) { *side[i] = add; known = true; }
+        if (!known)
+            fail(x.ctx, k, "unknown direction '" + w + "' (expected all, top, bottom, left, right, front or back, "
+                           "each optionally after + or -)");
+    }
+    if (!(b.left || b.right || b.front || b.back || b.bottom || b.top))
+        fail(x.ctx, k, "no direction is left active (expected at least one of top, bottom, left, right, front, back)");
+}
+
+// <limitmin> / <limitmax> of a dampingbox: <pointini> and <pointend>, pointini <= pointend.
+void read_box_corners(CaseXml& x, const Elem* k, Vec3& ini, Vec3& end) {
+    for_children(x.ctx, k, {"pointini", "pointend"}, [](const Elem*) {});
+    ini = req_vec3(x.ctx, req_child(x.ctx, k, "pointini"));
+    end = req_vec3(x.ctx, req_child(x.ctx, k, "pointend"));
+    if (!(ini.array() <= end.array()).all())
+        fail(x.ctx, child(k, "pointend"), "pointend lies below pointini in x, y or z (expected the box's upper corner)");
+}
+
+void read_dampingbox(CaseXml& x, const Elem* e, CaseModel& m) {
+    DampingBox b;
+    for_children(x.ctx, e, {"directions", "limitmin", "limitmax", "overlimit", "redumax", "factorxyz"}, [&](const Elem* k) {
+        const std::string n = k->Name();
+        if (n == "directions") read_box_directions(x, k, b);
+        else if (n == "limitmin") read_box_corners(x, k, b.limitmin_ini, b.limitmin_end);
+        else if (n == "limitmax") read_box_corners(x, k, b.limitmax_ini, b.limitmax_end);
+        else read_damping_common(x, k, b);
+    });
+    req_child(x.ctx, e, "limitmin");
+    const Elem* outer = req_child(x.ctx, e, "limitmax");
+    if (!(b.limitmax_ini.array() <= b.limitmin_ini.array()).all() || !(b.limitmin_end.array() <= b.limitmax_end.array()).all())
+        fail(x.ctx, outer, "the limitmin box is not inside the limitmax box");
+    m.damping_boxes.push_back(b);
+}
+
+void read_dampingcylinder(CaseXml& x, const Elem* e, CaseModel& m) {
+    DampingCylinder c;
+    for_children(x.ctx, e, {"point1", "point2", "limitmin", "limitmax", "overlimit", "redumax", "factorxyz"},
+                 [&](const Elem* k) { read_damping_common(x, k, c); });
+    c.point1 = req_vec3(x.ctx, req_child(x.ctx, e, "point1"));
+    c.point2 = req_vec3(x.ctx, req_child(x.ctx, e, "point2"));
+    if ((c.point2 - c.point1).norm() == 0)
+        fail(x.ctx, child(e, "point2"), "point2 is the same point as point1 (expected a second point of the axis)");
+    c.radius_min = req_double(x.ctx, req_child(x.ctx, e, "limitmin"), "radius");
+    c.radius_max = req_double(x.ctx, req_child(x.ctx, e, "limitmax"), "radius");
+    if (c.radius_min < 0) fail(x.ctx, child(e, "limitmin"), "radius must not be negative");
+    if (c.radius_max < c.radius_min)
+        fail(x.ctx, child(e, "limitmax"), "radius is below limitmin's (expected the outer radius of the absorber)");
+    m.damping_cylinders.push_back(c);
+}
 }  // namespace
 
 void read_wavepaddles(CaseXml& x, const Elem* e, CaseModel& m) {
@@ -133,8 +214,12 @@ void read_wavepaddles(CaseXml& x, const Elem* e, CaseModel& m) {
 
 void read_damping(CaseXml& x, const Elem* e, CaseModel& m) {
     if (!active(x, e)) return;
-    for_children(x.ctx, e, {"dampingzone"}, [&](const Elem* z) {
-        if (active(x, z)) read_dampingzone(x, z, m);
+    for_children(x.ctx, e, {"dampingzone", "dampingbox", "dampingcylinder"}, [&](const Elem* z) {
+        if (!active(x, z)) return;
+        const std::string n = z->Name();
+        if (n == "dampingzone") read_dampingzone(x, z, m);
+        else if (n == "dampingbox") read_dampingbox(x, z, m);
+        else read_dampingcylinder(x, z, m);
     });
 }
 

@@ -72,7 +72,7 @@ std::vector<Attr> segment_attrs() {
     return {{"id", Dim::None}, {"next", Dim::None}, {"duration", Dim::Time}, {"anglesunits", Dim::Text}};
 }
 
-// Timing children of gauges (default, swl, velocity).
+// Timing children of gauges (default, swl, velocity, maxz, force).
 std::vector<Rule> gauge_timing(std::vector<Rule> more) {
     more.push_back(value("computedt", Dim::Time));
     more.push_back({"computetime", {{"start", Dim::Time}, {"end", Dim::Time}}, {}});
@@ -234,7 +234,18 @@ std::vector<Rule> execution_rules() {
              {{"active", Dim::Text}},
              {vec("limitmin", Dim::Length), vec("limitmax", Dim::Length), value("overlimit", Dim::Length),
               value("redumax", Dim::Freq), vec("factorxyz", Dim::None),
-              {"domain", {{"zmin", Dim::Length}, {"zmax", Dim::Length}}, {{"point*", {{"x", Dim::Length}, {"y", Dim::Length}}, {}}}}}}}},
+              {"domain", {{"zmin", Dim::Length}, {"zmax", Dim::Length}}, {{"point*", {{"x", Dim::Length}, {"y", Dim::Length}}, {}}}}}},
+            {"dampingbox",
+             {{"active", Dim::Text}},
+             {value("directions", Dim::Text),
+              {"limitmin", {}, {vec("pointini", Dim::Length), vec("pointend", Dim::Length)}},
+              {"limitmax", {}, {vec("pointini", Dim::Length), vec("pointend", Dim::Length)}},
+              value("overlimit", Dim::Length), value("redumax", Dim::Freq), vec("factorxyz", Dim::None)}},
+            {"dampingcylinder",
+             {{"active", Dim::Text}},
+             {vec("point1", Dim::Length), vec("point2", Dim::Length), {"limitmin", {{"radius", Dim::Length}}, {}},
+              {"limitmax", {{"radius", Dim::Length}}, {}}, value("overlimit", Dim::Length), value("redumax", Dim::Freq),
+              vec("factorxyz", Dim::None)}}}},
           {"gauges",
            {},
            {{"default", {}, gauge_timing({})},
@@ -244,7 +255,9 @@ std::vector<Rule> execution_rules() {
             {"velocity", {{"name", Dim::Text}}, gauge_timing({vec("point", Dim::Length)})},
             {"maxz", {{"name", Dim::Text}},
              gauge_timing({vec("point0", Dim::Length), value("height", Dim::Length),
-                           {"distlimit", {{"value", Dim::Length}, {"coefdp", Dim::None}, {"coefh", Dim::None}}, {}}})}}},
+                           {"distlimit", {{"value", Dim::Length}, {"coefdp", Dim::None}, {"coefh", Dim::None}}, {}}})},
+            {"force", {{"name", Dim::Text}},
+             gauge_timing({{"target", {{"mkbound", Dim::None}}, {}}})}}},
           {"chrono",
            {},
            {value("savedata", Dim::Time), value("schemescale", Dim::None), value("collisiondp", Dim::None),

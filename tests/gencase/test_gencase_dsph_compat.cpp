@@ -14,6 +14,7 @@
 
 #include <Eigen/Geometry>
 
+#include <array>
 #include <cmath>
 #include <cctype>
 #include <regex>
@@ -584,4 +585,117 @@ TEST(GencaseDsphCompat, MovingBodiesFollowRotSinuAndRectFile) {
     // 3 x 11 flap particles (0.04 and 0.2 m at dp 0.02), 4 x 4 block particles.
     EXPECT_EQ(nflap, 33u);
     EXPECT_EQ(nblock, 16u);
+}
+
+// CaseDamping_Def.xml: a <dampingbox> open to +x only and a <dampingcylinder> with its axis
+// along y, in water that starts at 0.5 m/s. redumax 1e6 makes dt redumax >> 1, so wherever
+// the damping is full the factor clamps to 0 and the part file shows the fluid at rest:
+// x >= 1.6 (the box's outer face and its overlimit), and 0.14 <= rho <= 0.18 from the
+// cylinder's axis. Between them and in the cylinder's free core (rho < 0.12) the water
+// still moves at 0.5 m/s after the 5 steps of 0.5 ms (gravity changes it by 5 mm/s).
+TEST(GencaseDsphCompat, DampingBoxAndCylinderAbsorbWhereDualSphysicsDoes) {
+    surge::test::TempDir d;
+    const auto m = gen_text(d, surge::test::read_file(case_file("CaseDamping_Def.xml")));
+    ASSERT_EQ(m.damping.size(), 0u);
+    ASSERT_EQ(m.damping_boxes.size(), 1u);
+    ASSERT_EQ(m.damping_cylinders.size(), 1u);
+    const auto& b = m.damping_boxes[0];
+    EXPECT_TRUE(b.right);
+    EXPECT_FALSE(b.left || b.front || b.back || b.bottom || b.top);
+    EXPECT_EQ(b.limitmax_end, Vec3(1.6, 1, 1));
+    EXPECT_EQ(b.overlimit, 1);
+    EXPECT_EQ(b.redumax, 1e6);
+    const auto& c = m.damping_cylinders[0];
+    EXPECT_EQ(c.radius_min, 0.12);
+    EXPECT_EQ(c.radius_max, 0.14);
+    EXPECT_EQ(c.factorxyz, Vec3(1, 1, 1));   // the default
+
+    const fs::path out = gencase_and_run(d, case_file("CaseDamping_Def.xml"), "0.0005", "0.0005");
+    const auto f = surge::h5::File::open_read((out / "out/part_0001.h5").string());
+    const auto vel = f.read<float>("/particles/vel", 3);
+    const auto pos = f.read<double>("/particles/pos", 3);
+    const auto type = f.read<std::uint8_t>("/particles/type");
+    std::size_t in_box = 0, in_ring = 0, in_core = 0, between = 0;
+    for (std::size_t i = 0; i < type.size(); ++i) {
+        if (type[i] != std::uint8_t(ParticleType::Fluid)) continue;
+        const Vec3 r(pos[3 * i], pos[3 * i + 1], pos[3 * i + 2]);
+        const Vec3 v(vel[3 * i], vel[3 * i + 1], vel[3 * i + 2]);
+        const double rho = std::hypot(r.x() - 0.6, r.z() - 0.25);
+        if (r.x() >= 1.6) {
+            EXPECT_EQ(v.norm(), 0.0) << "x " << r.x();
+            ++in_box;
+        } else if (rho >= 0.14 && rho <= 0.18) {
+            EXPECT_EQ(v.norm(), 0.0) << "rho " << rho;
+            ++in_ring;
+        } else if (rho < 0.05) {
+            EXPECT_NEAR(v.x(), 0.5, 0.05) << "rho " << rho;
+            ++in_core;
+        } else if (r.x() > 0.95 && r.x() < 1.2) {
+            EXPECT_NEAR(v.x(), 0.5, 0.05) << "x " << r.x();
+            ++between;
+        }
+    }
+    // The lattice is x = -0.1 + k dp: 16 columns from x = 1.6 to the fluid's end at 1.9, 25
+    // rows (z = 0.02 ... 0.5); a ring and a disc of it; 12 columns from 0.96 to 1.18.
+    EXPECT_EQ(in_box, 16u * 25u);
+    EXPECT_GT(in_ring, 80u);
+    EXPECT_GT(in_core, 10u);
+    EXPECT_EQ(between, 12u * 25u);
+}
+
+namespace {
+// The rows of out/gauges/NAME.csv after the header: time, fx, fy, fz.
+std::vector<std::array<double, 4>> force_rows(const fs::path& file) {
+    std::istringstream in(surge::test::read_file(file));
+    std::string line;
+    std::getline(in, line);
+    EXPECT_EQ(line, "time [s],fx [N/m],fy [N/m],fz [N/m]") << file;
+    std::vector<std::array<double, 4>> rows;
+    while (std::getline(in, line)) {
+        std::array<double, 4> r{};
+        char c;
+        std::istringstream ls(line);
+        ls >> r[0] >> c >> r[1] >> c >> r[2] >> c >> r[3];
+        rows.push_back(r);
+    }
+    return rows;
+}
+}  // namespace
+
+// CaseTankForce_Def.xml: still water 0.2 m deep in a 2-D tank, <force> gauges on the bed
+// with the left wall (mkbound 0) and on the right wall (mkbound 1), every 2.5 ms from 0.05 s.
+// The gauge sums the very pair terms the fluid feels from the wall, so what it reads is the
+// walls' whole push on the water; at rest, averaged over 0.15 s (about ten acoustic periods
+// 2H/c of the tank), that push balances the weight exactly and the two side thrusts each
+// other: 1 % leaves room for what is left of the start's oscillation, far less than a
+// missing or doubled term would give. The thrust itself is rho0 g H^2 / 2 with H = 40 dp,
+// the depth the rows stand for; where the free surface and the bed lie within a particle
+// is uncertain by dp/2 each, so 2 x dp/H = 5 % bounds it at H/dp = 40.
+TEST(GencaseDsphCompat, ForceGaugesReadTheWeightAndTheHydrostaticThrust) {
+    surge::test::TempDir d;
+    const auto m = gen_text(d, surge::test::read_file(case_file("CaseTankForce_Def.xml")));
+    ASSERT_EQ(m.gauges.size(), 2u);
+    EXPECT_EQ(m.gauges[0].kind, "force");
+    EXPECT_EQ(m.gauges[1].mkbound, 1);
+    const std::size_t nfluid = count_type(m, ParticleType::Fluid);
+    ASSERT_EQ(nfluid, 99u * 40u);
+
+    const fs::path out = gencase_and_run(d, case_file("CaseTankForce_Def.xml"), "0.2", "0.2");
+    const auto bed = force_rows(out / "out/gauges/Bed.csv"), right = force_rows(out / "out/gauges/RightWall.csv");
+    ASSERT_EQ(bed.size(), right.size());
+    ASSERT_EQ(bed.size(), 61u);   // 0.05, 0.0525, ..., 0.2
+    double fx0 = 0, fz0 = 0, fx1 = 0, fz1 = 0;
+    for (std::size_t i = 0; i < bed.size(); ++i) {
+        EXPECT_EQ(bed[i][0], right[i][0]);
+        EXPECT_EQ(bed[i][2], 0.0);   // 2-D: nothing across the plane
+        fx0 += bed[i][1], fz0 += bed[i][3], fx1 += right[i][1], fz1 += right[i][3];
+    }
+    const double n = double(bed.size()), g = 9.81, rho0 = 1000, dp = 0.005, H = 40 * dp;
+    fx0 /= n, fz0 /= n, fx1 /= n, fz1 /= n;
+    const double weight = double(nfluid) * rho0 * dp * dp * g;   // 971.1 N/m
+    const double thrust = 0.5 * rho0 * g * H * H;                 // 196.2 N/m
+    EXPECT_NEAR(-(fz0 + fz1), weight, 0.01 * weight);
+    EXPECT_NEAR(fx0 + fx1, 0, 0.01 * thrust);
+    EXPECT_NEAR(fx1, thrust, 0.05 * thrust);
+    EXPECT_GT(fx1, 0);   // the water pushes the right wall outwards
 }

@@ -281,6 +281,11 @@ TEST(GencaseReader, RegularPistonAndDampingZone) {
       </dampingzone>
       <dampingzone><limitmin x="0" y="0" z="0" /><limitmax x="0.1" y="0" z="0" /></dampingzone>
       <dampingbox active="false" />
+      <dampingbox><directions value="Top, +LEFT" /><limitmin><pointini x="0.2" y="-1" z="0" /><pointend x="0.8" y="1" z="0.2" /></limitmin>
+        <limitmax><pointini x="0" y="-1" z="0" /><pointend x="1" y="1" z="0.5" /></limitmax></dampingbox>
+      <dampingbox><limitmin><pointini x="0.2" y="-1" z="0" /><pointend x="0.8" y="1" z="0.2" /></limitmin>
+        <limitmax><pointini x="0" y="-1" z="0" /><pointend x="1" y="1" z="0.5" /></limitmax><redumax value="4" /></dampingbox>
+      <dampingcylinder active="false" />
     </damping>
   </special>)";
     surge::test::TempDir d;
@@ -315,6 +320,19 @@ TEST(GencaseReader, RegularPistonAndDampingZone) {
     EXPECT_EQ(m.damping[1].redumax, 10);
     EXPECT_EQ(m.damping[1].factorxyz, Vec3(1, 1, 1));
     EXPECT_FALSE(m.damping[1].has_domain);
+    // dampingbox: directions as DualSPHysics reads them (commas or spaces, any case, '+'
+    // adds); without <directions> every side damps.
+    ASSERT_EQ(m.damping_boxes.size(), 2u);
+    const auto& b0 = m.damping_boxes[0];
+    EXPECT_TRUE(b0.top && b0.left);
+    EXPECT_FALSE(b0.right || b0.front || b0.back || b0.bottom);
+    EXPECT_EQ(b0.limitmin_ini, Vec3(0.2, -1, 0));
+    EXPECT_EQ(b0.limitmax_end, Vec3(1, 1, 0.5));
+    EXPECT_EQ(b0.redumax, 10);
+    const auto& b1 = m.damping_boxes[1];
+    EXPECT_TRUE(b1.top && b1.bottom && b1.left && b1.right && b1.front && b1.back);
+    EXPECT_EQ(b1.redumax, 4);
+    EXPECT_TRUE(m.damping_cylinders.empty());   // switched off
 
     const std::pair<std::string, std::string> bad[] = {
         {R"(<wavepaddles><piston><mkbound value="7" /><depth value="0.3" /><waveheight value="0.05" /></piston></wavepaddles>)",
@@ -327,7 +345,21 @@ TEST(GencaseReader, RegularPistonAndDampingZone) {
          "limitmax is the same point as limitmin"},
         {R"(<damping><dampingzone><limitmin x="0" y="0" z="0" /><limitmax x="1" y="0" z="0" /><redumax value="-1" /></dampingzone></damping>)",
          "redumax must not be negative"},
-        {R"(<damping><dampingcylinder /></damping>)", "Surge applies <dampingzone>"}};
+        {R"(<damping><dampingcylinder><point1 x="0" y="0" z="0" /><point2 x="0" y="0" z="0" /><limitmin radius="1" /><limitmax radius="2" /></dampingcylinder></damping>)",
+         "point2 is the same point as point1"},
+        {R"(<damping><dampingcylinder><point1 x="0" y="0" z="0" /><point2 x="0" y="0" z="1" /><limitmin radius="1" /><limitmax radius="0.5" /></dampingcylinder></damping>)",
+         "radius is below limitmin's"},
+        {R"(<damping><dampingcylinder><point1 x="0" y="0" z="0" /><point2 x="0" y="0" z="1" /><limitmax radius="2" /></dampingcylinder></damping>)",
+         "missing <limitmin> element"},
+        {R"(<damping><dampingbox><directions value="all,-up" /><limitmin><pointini x="0" y="0" z="0" /><pointend x="1" y="1" z="1" /></limitmin><limitmax><pointini x="0" y="0" z="0" /><pointend x="2" y="1" z="1" /></limitmax></dampingbox></damping>)",
+         "unknown direction 'up'"},
+        {R"(<damping><dampingbox><directions value="-all" /><limitmin><pointini x="0" y="0" z="0" /><pointend x="1" y="1" z="1" /></limitmin><limitmax><pointini x="0" y="0" z="0" /><pointend x="2" y="1" z="1" /></limitmax></dampingbox></damping>)",
+         "no direction is left active"},
+        {R"(<damping><dampingbox><limitmin><pointini x="0" y="0" z="0" /><pointend x="1" y="1" z="1" /></limitmin><limitmax><pointini x="0.5" y="0" z="0" /><pointend x="2" y="1" z="1" /></limitmax></dampingbox></damping>)",
+         "the limitmin box is not inside the limitmax box"},
+        {R"(<damping><dampingbox><limitmin><pointini x="0" y="0" z="0" /><pointend x="1" y="1" z="1" /></limitmin><limitmax><pointini x="0" y="0" z="0" /><pointend x="2" y="-1" z="1" /></limitmax></dampingbox></damping>)",
+         "pointend lies below pointini"},
+        {R"(<damping><dampingbox><limitmin><pointini x="0" y="0" z="0" /><pointend x="1" y="1" z="1" /></limitmin></dampingbox></damping>)", "missing <limitmax> element"}};
     for (const auto& [special, what] : bad) {
         surge::test::TempDir db;
         try {
@@ -392,6 +424,45 @@ TEST(GencaseReader, ChronoCollision) {
             ADD_FAILURE() << "accepted: " << chrono;
         } catch (const surge::InputError& e) {
             EXPECT_GT(e.line(), 0);
+            EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
+        }
+    }
+}
+
+// <force> gauges (_FmtXML_Gauges.xml): the target mkbound must name a fixed or moving solid;
+// a floating body's force is in out/floating.csv. active="false" leaves a gauge, or the whole
+// section, out.
+TEST(GencaseReader, ForceGaugesAndSwitchedOffGauges) {
+    const std::string floating = R"(<floatings><floating mkbound="4" rhopbody="2000" /></floatings>)";
+    surge::test::TempDir d;
+    const auto m = gen(d, tank(floating, R"(<special><gauges>
+      <force name="walls"><target mkbound="0" /></force>
+      <force name="off" active="false"><target mkbound="0" /></force>
+      <velocity name="v" active="false"><point x="0.5" y="0" z="0.1" /></velocity>
+      <force name="block"><computedt value="0.01" /><target mkbound="7" /></force>
+    </gauges></special>)"));
+    ASSERT_EQ(m.gauges.size(), 2u);
+    EXPECT_EQ(m.gauges[0].kind, "force");
+    EXPECT_EQ(m.gauges[0].mkbound, 0);
+    EXPECT_EQ(m.gauges[1].name, "block");
+    EXPECT_EQ(m.gauges[1].mkbound, 7);
+    EXPECT_EQ(m.gauges[1].computedt, 0.01);
+    surge::test::TempDir d2;
+    EXPECT_TRUE(gen(d2, tank("", R"(<special><gauges active="false"><force name="f"><target mkbound="0" /></force></gauges></special>)"))
+                    .gauges.empty());
+
+    const std::pair<std::string, std::string> bad[] = {
+        {R"(<force name="f" />)", "missing <target> element"},
+        {R"(<force name="f"><target /></force>)", "missing attribute mkbound"},
+        {R"(<force name="f"><target mkbound="3" /></force>)", "mkbound 3 has no particles"},
+        {R"(<force name="f"><target mkbound="4" /></force>)", "is a floating body"}};
+    for (const auto& [gauge, what] : bad) {
+        surge::test::TempDir db;
+        try {
+            gen(db, tank(floating, "<special><gauges>" + gauge + "</gauges></special>"));
+            ADD_FAILURE() << "accepted: " << gauge;
+        } catch (const surge::InputError& e) {
+            EXPECT_GT(e.line(), 0) << e.what();
             EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
         }
     }

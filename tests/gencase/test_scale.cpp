@@ -38,7 +38,8 @@ surge::test::CommandResult scale(const fs::path& in, const std::string& s, const
 
 // A small 2-D case that uses what the flume examples lack: a floating body with given
 // mass, inertia and initial velocities, a moving box (mvrect, mvrot, mvrectsinu), fixed
-// hswl and speedsystem, laminar viscosity, velocity gauges and a simulation domain.
+// hswl and speedsystem, laminar viscosity, velocity gauges, a box and a cylinder absorber
+// (dampingbox, dampingcylinder) and a simulation domain.
 const char* kHandXml = R"XML(<?xml version="1.0" encoding="UTF-8" ?>
 <!-- hand-written 2-D case for surge scale -->
 <case>
@@ -137,6 +138,23 @@ const char* kHandXml = R"XML(<?xml version="1.0" encoding="UTF-8" ?>
                     <point x="0.6" y="0" z="0.1" />
                 </velocity>
             </gauges>
+            <damping>
+                <dampingbox>
+                    <directions value="right" />
+                    <limitmin><pointini x="0.7" y="-1" z="-0.1" /><pointend x="0.9" y="1" z="1" /></limitmin>
+                    <limitmax><pointini x="0.7" y="-1" z="-0.1" /><pointend x="1" y="1" z="1" /></limitmax>
+                    <overlimit value="0.05" />
+                    <redumax value="20" />
+                </dampingbox>
+                <dampingcylinder>
+                    <point1 x="0.5" y="0" z="0.2" />
+                    <point2 x="0.5" y="1" z="0.2" />
+                    <limitmin radius="0.1" />
+                    <limitmax radius="0.15" />
+                    <overlimit value="0.02" />
+                    <redumax value="5" />
+                </dampingcylinder>
+            </damping>
         </special>
         <parameters>
             <parameter key="ViscoTreatment" value="3" comment="laminar" />
@@ -181,6 +199,12 @@ Kind expected_kind(const XMLElement* e, const std::string& a) {
     if (up == "piston_solitary" && v && (el == "depth" || el.rfind("waveheight", 0) == 0)) return Kind::Length;
     if ((el == "center" || el == "axisp1" || el == "axisp2" || el == "ampl") && is_xyz(a)) return Kind::Length;
     if (el == "posmin" || el == "posmax") return Kind::DomainLength;
+    if ((el == "pointini" || el == "pointend" || ((el == "point1" || el == "point2") && up == "dampingcylinder")) &&
+        is_xyz(a))
+        return Kind::Length;
+    if ((el == "limitmin" || el == "limitmax") && a == "radius") return Kind::Length;
+    if (el == "overlimit" && v) return Kind::Length;
+    if (el == "redumax" && v) return Kind::Freq;   // a rate: dt redumax stays the same
     // times
     if (el == "parameter" && v) {
         for (const char* k : {"TimeMax", "TimeOut", "DtIni", "DtMin", "DtFixed", "FtPause"})

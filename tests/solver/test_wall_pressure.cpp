@@ -126,7 +126,7 @@ struct Lattice {
         std::vector<VecN<D, float>> acc(nb, VecN<D, float>::zero());
         for (std::size_t i = 0; i < nb; ++i)
             if (body[i] == 0)
-                acc[i] = floating_particle_acceleration<D, WendlandKernel<D>, Terms>(
+                acc[i] = wall_particle_acceleration<D, WendlandKernel<D>, Terms>(
                     kern, ph, params, grid, pv, std::uint32_t(i));
         if (wall_pressure) {
             std::vector<VecN<D, double>> rc(1, VecN<D, double>::zero());

@@ -46,8 +46,8 @@ std::optional<std::string> check_gauge(const Gauge& g, const CaseModel& m) {
         if (!(g.distlimit > 0 || g.distlimit_coefh > 0)) throw RunError(where(g) + ": distlimit must be positive");
         if (!segment_meets_domain(m, g.point0, g.point2))
             warning = where(g) + ": its vertical from point0 misses the case domain: it sees no water";
-    } else {
-        throw RunError(where(g) + ": unknown gauge kind (expected swl, velocity or maxz)");
+    } else if (g.kind != "force") {
+        throw RunError(where(g) + ": unknown gauge kind (expected swl, velocity, maxz or force)");
     }
     if (g.computedt < 0) throw RunError(where(g) + ": computedt must be >= 0");
     if (g.name.empty() || g.name.find_first_of("/\\") != std::string::npos)
@@ -56,10 +56,24 @@ std::optional<std::string> check_gauge(const Gauge& g, const CaseModel& m) {
 }
 
 // Columns as DualSPHysics names them (swlx, swly, swlz), in Surge's `name [unit]` style.
-std::string header_of(const Gauge& g) {
+std::string header_of(const Gauge& g, const CaseModel& m) {
     if (g.kind == "maxz") return "time [s],zmax [m]";
+    if (g.kind == "force")
+        return m.dim == 2 ? "time [s],fx [N/m],fy [N/m],fz [N/m]" : "time [s],fx [N],fy [N],fz [N]";
     return g.kind == "swl" ? "time [s],swlx [m],swly [m],swlz [m]"
                            : "time [s],vx [m/s],vy [m/s],vz [m/s]";
+}
+
+// A force gauge's target: the absolute mk of the fixed or moving particles of its mkbound.
+int force_target(const Gauge& g, const CaseModel& m) {
+    for (const MkInfo& i : m.mks)
+        if (i.type != ParticleType::Fluid && i.mkvalue == g.mkbound) {
+            if (i.type == ParticleType::Floating)
+                throw RunError(where(g) + ": mkbound " + std::to_string(g.mkbound) +
+                               " is a floating body (its fluid force is in out/floating.csv)");
+            return i.mk;
+        }
+    throw RunError(where(g) + ": mkbound " + std::to_string(g.mkbound) + " has no particles");
 }
 
 // The kernel-sum threshold of an swl gauge: masslimit / massfluid (the measured mass is
@@ -73,6 +87,7 @@ double swl_threshold(const Gauge& g, const CaseModel& m) {
 }  // namespace
 
 std::vector<double> measure_gauge(const Gauge& g, const CaseModel& model, const Snapshot& s) {
+    if (g.kind == "force") throw RunError(where(g) + ": a force gauge is measured by the solver, not from a snapshot");
     std::vector<double> pos;
     std::vector<float> rho, vel;
     pos.reserve(3 * s.size());
@@ -129,6 +144,7 @@ GaugeRecorder::GaugeRecorder(const CaseModel& model, const fs::path& dir, double
         Active a;
         a.gauge = g;
         a.dt = g.computedt > 0 ? g.computedt : tout;
+        if (g.kind == "force") a.mk = force_target(g, model);
         const fs::path file = dir / (g.name + ".csv");
         const auto mark = restart ? restart->find(g.name) : std::map<std::string, GaugeMark>::const_iterator{};
         if (restart && mark != restart->end()) {
@@ -139,7 +155,7 @@ GaugeRecorder::GaugeRecorder(const CaseModel& model, const fs::path& dir, double
                 throw RunError(file.string() + ": the checkpoint has no record of gauge '" + g.name +
                                "'; run without --restart to start fresh");
             a.out = std::make_unique<AppendFile>(file, -1);
-            a.out->append(header_of(g) + "\n");
+            a.out->append(header_of(g, model) + "\n");
         }
         gauges_.push_back(std::move(a));
     }
@@ -153,11 +169,18 @@ bool GaugeRecorder::due(double t) const {
     return false;
 }
 
-void GaugeRecorder::sample(const Snapshot& s) {
+void GaugeRecorder::sample(const Snapshot& s, Simulation& sim) {
     for (auto& a : gauges_) {
         if (!a.due(s.time)) continue;
         std::string row = fmt(s.time);
-        for (double v : measure_gauge(a.gauge, model_, s)) row += "," + fmt(v);
+        std::vector<double> values;
+        if (a.gauge.kind == "force") {
+            const Vec3 f = sim.fluid_force_on(a.mk);
+            values = {f.x(), f.y(), f.z()};
+        } else {
+            values = measure_gauge(a.gauge, model_, s);
+        }
+        for (double v : values) row += "," + fmt(v);
         a.out->append(row + "\n");
         a.next_k = static_cast<long long>(std::floor((s.time + 1e-9 * a.dt) / a.dt)) + 1;
     }

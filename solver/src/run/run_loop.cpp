@@ -321,7 +321,7 @@ void Session::write_output() {
 // Gauges read a snapshot only at the steps where one of them is due.
 void Session::sample_gauges() {
     PhaseTimer timer(output_time_, Phase::Output);
-    if (gauges_ && !gauges_->empty() && gauges_->due(sim_->time())) gauges_->sample(sim_->snapshot());
+    if (gauges_ && !gauges_->empty() && gauges_->due(sim_->time())) gauges_->sample(sim_->snapshot(), *sim_);
 }
 
 void Session::checkpoint() {

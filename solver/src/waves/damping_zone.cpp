@@ -6,12 +6,11 @@
 
 namespace surge::solver {
 
-DampingZoneLaw::DampingZoneLaw(const DampingZone& z) : z_(z) {
+DampingZoneLaw::DampingZoneLaw(const DampingZone& z)
+    : DampingLaw("dampingzone", z.redumax, z.overlimit, z.factorxyz), z_(z) {
     const Vec3 span = z.limitmax - z.limitmin;
     length_ = span.norm();
     if (!(length_ > 0)) throw RunError("dampingzone: limitmin and limitmax are the same point");
-    if (!(z.redumax >= 0)) throw RunError("dampingzone: redumax must not be negative");
-    if (!(z.overlimit >= 0)) throw RunError("dampingzone: overlimit must not be negative");
     if (z.has_domain && (z.domain_xy.size() < 6 || z.domain_xy.size() % 2 != 0))
         throw RunError("dampingzone: the domain polygon needs at least 3 corners");
     if (z.has_domain && z.domain_zmax < z.domain_zmin)
@@ -39,13 +38,6 @@ double DampingZoneLaw::strength(const Vec3& r) const {
     if (d <= 0 || d > length_ + z_.overlimit || !in_domain(r)) return 0;
     const double s = std::min(d / length_, 1.0);
     return s * s;
-}
-
-Vec3 DampingZoneLaw::velocity_factor(const Vec3& r, double dt) const {
-    const double red = dt * z_.redumax * strength(r);
-    Vec3 f;
-    for (int c = 0; c < 3; ++c) f[c] = std::clamp(1 - red * z_.factorxyz[c], 0.0, 1.0);
-    return f;
 }
 
 }  // namespace surge::solver

@@ -37,4 +37,8 @@ std::unique_ptr<Simulation> Simulation::create(const CaseModel& model) {
                    " (expected 2 or 3)");
 }
 
+Vec3 Simulation::fluid_force_on(int mk) {
+    throw RunError("this solver cannot measure the fluid force on mk " + std::to_string(mk));
+}
+
 }  // namespace surge::solver

@@ -1,4 +1,4 @@
-// Wcsph: the damping zones (waves/damping_zone.hpp) applied to the fluid velocities at the
+// Wcsph: the damping absorbers (waves/damping_law.hpp) applied to the fluid velocities at the
 // end of each step, after the integration and before exclusion and the sort, as DualSPHysics
 // applies them after its corrector. Each particle's factor depends only on its own position,
 // so the result does not depend on the thread count.
@@ -17,8 +17,8 @@ void Wcsph<D>::apply_damping(double dt) {
 #pragma omp parallel for schedule(static) if (n > kDampingParallelMin)
     for (std::size_t i = nbound_; i < n; ++i) {
         const Vec3 r = to3(p_.pos(i));
-        for (const DampingZoneLaw& z : damping_) {
-            const Vec3 f = z.velocity_factor(r, dt);
+        for (const auto& z : damping_) {
+            const Vec3 f = z->velocity_factor(r, dt);
             for (int k = 0; k < D; ++k) p_.v[k][i] *= float(f[axis_of<D>(k)]);
         }
     }

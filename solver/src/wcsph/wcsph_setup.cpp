@@ -139,7 +139,7 @@ Wcsph<D>::Wcsph(const CaseModel& model) {
         throw RunError("case '" + model.name + "': particle arrays of inconsistent length");
     drivers_ = make_drivers(model);
     setup_floatings(model);   // floating bodies: one driver each (wcsph_floating.cpp)
-    for (const DampingZone& z : model.damping) damping_.emplace_back(z);
+    damping_ = make_damping_laws(model);
     // Pistons (execution/special/wavepaddles) are drivers from make_drivers too.
     plane_y_ = n ? in.pos[1] : 0;
     // Boundary particles first (the solver's order, particles.hpp), each group in case order.

@@ -199,6 +199,30 @@ struct DampingZone {
     double domain_zmin = 0, domain_zmax = 0;
 };
 
+// execution/special/damping/dampingbox: fluid velocity reduced between two nested boxes
+// (solver/waves/damping_box.hpp). The inner box (limitmin) is free; on each active side the
+// reduction grows to redumax at the outer box (limitmax) and stays so for overlimit beyond.
+// Sides: left/right -x/+x, front/back -y/+y, bottom/top -z/+z, as DualSPHysics names them.
+struct DampingBox {
+    Vec3 limitmin_ini{0, 0, 0}, limitmin_end{0, 0, 0};
+    Vec3 limitmax_ini{0, 0, 0}, limitmax_end{0, 0, 0};
+    double overlimit = 0;
+    double redumax = 10;
+    Vec3 factorxyz{1, 1, 1};
+    bool left = true, right = true, front = true, back = true, bottom = true, top = true;
+};
+
+// execution/special/damping/dampingcylinder: fluid velocity reduced with the distance from
+// the axis through point1 and point2, from radius_min to radius_max
+// (solver/waves/damping_cylinder.hpp).
+struct DampingCylinder {
+    Vec3 point1{0, 0, 0}, point2{0, 0, 1};
+    double radius_min = 0, radius_max = 0;
+    double overlimit = 0;
+    double redumax = 10;
+    Vec3 factorxyz{1, 1, 1};
+};
+
 // casedef/floatings/floating, resolved.
 struct FloatingBody {
     int mkbound = 0;
@@ -253,8 +277,9 @@ struct SolidGeometry {
 
 // execution/special/gauges.
 struct Gauge {
-    std::string kind;     // "swl" (free-surface elevation), "velocity" or "maxz"
+    std::string kind;     // "swl" (free-surface elevation), "velocity", "maxz" or "force"
     std::string name;
+    int mkbound = 0;      // force: the target's mkbound (fixed or moving particles)
     Vec3 point0{0, 0, 0}; // swl: start of the line (any direction); velocity: the point;
                           // maxz: the bottom point
     Vec3 point2{0, 0, 0}; // swl: end of the line; maxz: point0 + height (0, 0, 1)
@@ -296,6 +321,8 @@ struct CaseModel {
     std::vector<PistonSolitary> pistons;
     std::vector<PistonRegular> regular_pistons;
     std::vector<DampingZone> damping;
+    std::vector<DampingBox> damping_boxes;
+    std::vector<DampingCylinder> damping_cylinders;
     std::vector<FloatingBody> floatings;
     ContactSettings contact;
     std::vector<Gauge> gauges;

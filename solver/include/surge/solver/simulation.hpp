@@ -106,6 +106,14 @@ public:
 
     // Floating bodies now (out/floating.csv); empty for a case without floatings.
     virtual std::vector<FloatingRecord> floating_records() const { return {}; }
+
+    // The force the fluid exerts now on the boundary particles of absolute mk `mk` (force
+    // gauges): sum of m_k a_k, a_k from the scheme's wall-force terms over each particle's
+    // fluid neighbours, as for a floating body (bodies/floating_force.hpp). Case axes; in
+    // 2-D, N per metre of width. Refreshes the pressures from the densities of now (the next
+    // interaction computes them again from the same densities, so the run is unchanged).
+    // This default throws RunError: a solver without wall forces cannot measure one.
+    virtual Vec3 fluid_force_on(int mk);
 };
 
 }  // namespace surge::solver

@@ -23,10 +23,10 @@
 
 namespace surge::solver {
 
-// a_k of wall particle k (a body's): the scheme's wall-force terms over its fluid
-// neighbours.
+// a_k of wall particle k (a body's, or a force gauge's target): the scheme's wall-force
+// terms over its fluid neighbours.
 template <int D, class Kernel, class Terms>
-inline VecN<D, float> floating_particle_acceleration(const Kernel& kern, const Physics<D>& ph,
+inline VecN<D, float> wall_particle_acceleration(const Kernel& kern, const Physics<D>& ph,
                                                      const typename Terms::Params& params,
                                                      const NeighbourGrid<D>& grid,
                                                      const ParticleView<D>& pv, std::uint32_t a) {
@@ -55,7 +55,7 @@ void floating_fluid_forces(const Kernel& kern, const Physics<D>& ph,
 #pragma omp parallel for schedule(dynamic, 64)
     for (std::size_t i = 0; i < nb; ++i) {
         if (type[i] != ParticleType::Floating) continue;
-        acc[i] = floating_particle_acceleration<D, Kernel, Terms>(kern, ph, params, grid, pv,
+        acc[i] = wall_particle_acceleration<D, Kernel, Terms>(kern, ph, params, grid, pv,
                                                                   std::uint32_t(i));
     }
     std::vector<Vec3> centers(sys.size());

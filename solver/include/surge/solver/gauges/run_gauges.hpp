@@ -7,6 +7,11 @@
 //    swly [m], swlz [m], the position of that point; no water on the line: point0.
 //  - velocity: Shepard-interpolated fluid velocity at `point`.
 //    Columns: time [s], vx [m/s], vy [m/s], vz [m/s]; no fluid around the point: 0.
+//  - maxz: the highest fluid particle near the vertical through point0. Columns: time [s],
+//    zmax [m].
+//  - force: the fluid's force on the fixed or moving particles of one mkbound (<target
+//    mkbound>), as the solver's wall-force terms give it (Simulation::fluid_force_on).
+//    Columns: time [s], fx, fy, fz in N (3-D) or N/m of width (2-D).
 // Points outside the case domain or inside walls simply see no water, as in DualSPHysics:
 // such gauges run (one wholly outside gets a warning line in the run log). A gauge samples at the first
 // step whose time reaches k * computedt (computedt 0: TimeOut), within [start, end]
@@ -30,6 +35,7 @@
 namespace surge::solver {
 
 // One gauge's values at a snapshot (fluid particles only are used): the columns after time.
+// Not for force gauges, which need the solver (GaugeRecorder::sample).
 std::vector<double> measure_gauge(const Gauge& g, const CaseModel& model, const Snapshot& s);
 
 // Where a gauge's file stood at a checkpoint: its length and the index k of its next
@@ -54,8 +60,8 @@ public:
     const std::vector<std::string>& warnings() const { return warnings_; }
     // True when some gauge is due at simulated time t.
     bool due(double t) const;
-    // Samples every gauge due at s.time and appends its row.
-    void sample(const Snapshot& s);
+    // Samples every gauge due at s.time (the state of `sim`) and appends its row.
+    void sample(const Snapshot& s, Simulation& sim);
     // Each gauge's mark now (for the checkpoint), by gauge name.
     std::map<std::string, GaugeMark> marks() const;
     void sync();   // makes the rows durable (before a checkpoint)
@@ -63,6 +69,7 @@ public:
 private:
     struct Active {
         Gauge gauge;
+        int mk = -1;   // force: the target's absolute mk
         double dt = 0;
         long long next_k = 0;
         std::unique_ptr<AppendFile> out;

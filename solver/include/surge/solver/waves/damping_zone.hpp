@@ -1,30 +1,23 @@
-// Passive wave absorption (execution/special/damping/dampingzone), as DualSPHysics defines
-// it (Altomare et al. 2017, Coastal Eng. 127, eq. 12): after every step the velocity of each
-// fluid particle in the zone is reduced,
-//     v_c <- v_c (1 - dt redumax s^2 f_c),   s = min(d / L, 1),
+// Passive wave absorption between two planes (execution/special/damping/dampingzone), as
+// DualSPHysics defines it (waves/damping_law.hpp for the reduction itself):
+//     s = min(d / L, 1),
 // where d = (r - limitmin) . n is the distance past the plane through limitmin normal to
-// n = (limitmax - limitmin) / L, L = |limitmax - limitmin|, and f_c = factorxyz. The
-// reduction grows quadratically from 0 at limitmin to redumax at limitmax and stays
-// there for `overlimit` beyond it; particles before limitmin or beyond limitmax + overlimit
-// are not touched. The factor is kept in [0, 1], so a long step stops a particle instead
-// of reversing it. With a domain, only particles inside the prism (polygon in x-y,
-// zmin <= z <= zmax) are damped.
+// n = (limitmax - limitmin) / L, L = |limitmax - limitmin|. The reduction grows
+// quadratically from 0 at limitmin to redumax at limitmax and stays there for `overlimit`
+// beyond it; particles before limitmin or beyond limitmax + overlimit are not touched. With
+// a domain, only particles inside the prism (polygon in x-y, zmin <= z <= zmax) are damped.
 #pragma once
 
-#include "surge/core/case_model.hpp"
+#include "surge/solver/waves/damping_law.hpp"
 
 namespace surge::solver {
 
-class DampingZoneLaw {
+class DampingZoneLaw : public DampingLaw {
 public:
     // Throws RunError when limitmin == limitmax, redumax or overlimit is negative, or the
     // domain polygon has fewer than 3 corners or zmax < zmin.
     explicit DampingZoneLaw(const DampingZone& z);
-    // The factor multiplying each velocity component of a fluid particle at r after a step
-    // of dt; (1, 1, 1) outside the zone.
-    Vec3 velocity_factor(const Vec3& r, double dt) const;
-    // s^2 of the law at r (0 outside): the fraction of redumax that applies there.
-    double strength(const Vec3& r) const;
+    double strength(const Vec3& r) const override;
 
 private:
     bool in_domain(const Vec3& r) const;

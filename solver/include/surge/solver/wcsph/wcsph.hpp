@@ -9,7 +9,7 @@
 #include "surge/solver/bodies/floating_system.hpp"
 #include "surge/solver/boundaries/mdbc_slip.hpp"
 #include "surge/solver/sph/kernels.hpp"
-#include "surge/solver/waves/damping_zone.hpp"
+#include "surge/solver/waves/damping_law.hpp"
 #include "surge/solver/waves/motion.hpp"
 #include "surge/solver/sph/neighbour_grid.hpp"
 #include "surge/solver/sph/particle_view.hpp"
@@ -40,6 +40,7 @@ public:
     void load_state(const h5::File& f, const std::string& group) override;
     std::size_t memory_bytes() const override;
     std::vector<FloatingRecord> floating_records() const override;
+    Vec3 fluid_force_on(int mk) override;   // wcsph_wall_force.cpp
 
     // For tests and the benchmark.
     const Physics<D>& physics() const { return ph_; }
@@ -103,7 +104,7 @@ private:
     std::vector<ShiftRates<D>> shift_;              // its sums, from the last interaction
     std::vector<VecN<D, float>> shift_dr_;          // its displacements for this step
     std::vector<std::uint8_t> shift_cancels_;
-    std::vector<DampingZoneLaw> damping_;           // execution/special/damping zones
+    std::vector<std::unique_ptr<DampingLaw>> damping_;   // execution/special/damping absorbers
 
     // State.
     ParticleSoA<D> p_;
