@@ -49,6 +49,9 @@ NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(PistonSolitary, mkbound, theory,
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(PistonRegular, mkbound, start, duration, depth,
                                                 pistondir, waveorder, waveheight, waveperiod,
                                                 gainstroke, phase, ramp)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(PistonSpectrum, mkbound, start, duration, depth, pistondir,
+                                                spectrum, discretization, waveheight, waveperiod, gainstroke,
+                                                peakcoef, waves, randomseed, serieini, serieini_autofit, ramptime)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(DampingZone, limitmin, limitmax, overlimit, redumax,
                                                 factorxyz, has_domain, domain_xy, domain_zmin,
                                                 domain_zmax)
@@ -90,6 +93,7 @@ nlohmann::json config_to_json(const CaseModel& m) {
     j["motions"] = m.motions;
     j["pistons"] = m.pistons;
     j["regular_pistons"] = m.regular_pistons;
+    j["spectrum_pistons"] = m.spectrum_pistons;
     j["damping"] = m.damping;
     j["damping_boxes"] = m.damping_boxes;
     j["damping_cylinders"] = m.damping_cylinders;
@@ -117,6 +121,7 @@ void config_from_json(const nlohmann::json& j, CaseModel& m) {
     m.motions = j.at("motions").get<std::vector<MotionGroup>>();
     m.pistons = j.at("pistons").get<std::vector<PistonSolitary>>();
     m.regular_pistons = j.value("regular_pistons", std::vector<PistonRegular>{});
+    m.spectrum_pistons = j.value("spectrum_pistons", std::vector<PistonSpectrum>{});
     m.damping = j.value("damping", std::vector<DampingZone>{});
     m.damping_boxes = j.value("damping_boxes", std::vector<DampingBox>{});
     m.damping_cylinders = j.value("damping_cylinders", std::vector<DampingCylinder>{});

@@ -41,6 +41,7 @@ std::vector<int> CaseModel::wavemaker_mkbounds() const {
     std::vector<int> out;
     for (const auto& p : pistons) out.push_back(p.mkbound);
     for (const auto& p : regular_pistons) out.push_back(p.mkbound);
+    for (const auto& p : spectrum_pistons) out.push_back(p.mkbound);
     return out;
 }
 

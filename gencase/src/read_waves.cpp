@@ -1,4 +1,4 @@
-// execution/special/wavepaddles (piston_solitary, piston) and execution/special/damping
+// execution/special/wavepaddles (piston_solitary, piston, piston_spectrum) and execution/special/damping
 // (dampingzone, dampingbox, dampingcylinder), with DualSPHysics' `active` switches on the
 // sections and their children.
 #include "case_reader.hpp"
@@ -92,6 +92,70 @@ void read_piston_regular(CaseXml& x, const Elem* e, CaseModel& m) {
     if (p.pistondir.norm() == 0) fail(x.ctx, child(e, "pistondir"), "pistondir is zero");
     p.pistondir.normalize();
     m.regular_pistons.push_back(p);
+}
+
+// <piston_spectrum>: irregular waves (DualSPHysics' JWavePaddles defaults: start 0,
+// duration 0 = to the end, spectrum jonswap, discretization stretched, waveorder 1,
+// gainstroke 1, peakcoef 3.3, waves 50, serieini 0 without autofit, ramptime 0).
+void read_piston_spectrum(CaseXml& x, const Elem* e, CaseModel& m) {
+    PistonSpectrum p;
+    bool has_mk = false, has_depth = false, has_h = false, has_t = false;
+    for_children(x.ctx, e, {"mkbound", "start", "duration", "depth", "pistondir", "spectrum", "discretization",
+                            "waveorder", "waveheight", "waveperiod", "gainstroke", "peakcoef", "waves", "randomseed",
+                            "serieini", "ramptime", "saveserie", "saveseriewaves", "calcserielength", "savemotion"},
+                 [&](const Elem* k) {
+        const std::string n = k->Name();
+        auto word = [&] {
+            std::string v = attr_str(k, "value");
+            for (char& c : v) c = char(std::tolower(static_cast<unsigned char>(c)));
+            return v;
+        };
+        if (n == "mkbound") { p.mkbound = attr_int(x.ctx, k, "value", 0); has_mk = true; }
+        else if (n == "start") p.start = value_of(x.ctx, k);
+        else if (n == "duration") p.duration = value_of(x.ctx, k);
+        else if (n == "depth") { p.depth = value_of(x.ctx, k); has_depth = true; }
+        else if (n == "pistondir") p.pistondir = attr_vec3(x.ctx, k, Vec3(1, 0, 0));
+        else if (n == "spectrum") {
+            p.spectrum = word();
+            if (p.spectrum != "jonswap" && p.spectrum != "pierson-moskowitz")
+                fail(x.ctx, k, "unknown spectrum \"" + p.spectrum + "\" (expected jonswap or pierson-moskowitz)");
+        } else if (n == "discretization") {
+            p.discretization = word();
+            if (p.discretization != "regular" && p.discretization != "random" && p.discretization != "stretched" &&
+                p.discretization != "cosstretched")
+                fail(x.ctx, k, "unknown discretization \"" + p.discretization + "\" (expected regular, random, stretched or cosstretched)");
+        } else if (n == "waveorder") {
+            const int order = attr_int(x.ctx, k, "value", 1);
+            if (order != 1)
+                fail(x.ctx, k, "waveorder " + std::to_string(order) + " is not supported for piston_spectrum (expected 1: Surge makes irregular waves at first order)");
+        } else if (n == "waveheight") { p.waveheight = value_of(x.ctx, k); has_h = true; }
+        else if (n == "waveperiod") { p.waveperiod = value_of(x.ctx, k); has_t = true; }
+        else if (n == "gainstroke") p.gainstroke = value_of(x.ctx, k);
+        else if (n == "peakcoef") p.peakcoef = value_of(x.ctx, k);
+        else if (n == "waves") p.waves = attr_int(x.ctx, k, "value", 50);
+        else if (n == "randomseed") p.randomseed = attr_int(x.ctx, k, "value", 0);
+        else if (n == "serieini") {
+            p.serieini = value_of(x.ctx, k);
+            p.serieini_autofit = attr_bool(x.ctx, k, "autofit", false);
+        } else if (n == "ramptime") p.ramptime = value_of(x.ctx, k);
+    });
+    if (!has_mk) fail(x.ctx, e, "missing <mkbound>");
+    if (!has_depth || !(p.depth > 0)) fail(x.ctx, e, "missing or non-positive <depth>");
+    if (!has_h || !(p.waveheight > 0)) fail(x.ctx, e, "missing or non-positive <waveheight> (the significant height Hs)");
+    if (!has_t || !(p.waveperiod > 0)) fail(x.ctx, e, "missing or non-positive <waveperiod> (the peak period Tp)");
+    if (p.waves < 1) fail(x.ctx, child(e, "waves"), "waves (the number of components) must be at least 1");
+    if (p.randomseed < 0) fail(x.ctx, child(e, "randomseed"), "randomseed must not be negative");
+    if (p.peakcoef < 1) fail(x.ctx, child(e, "peakcoef"), "peakcoef (JONSWAP's gamma) must be at least 1");
+    if (p.duration < 0) fail(x.ctx, child(e, "duration"), "duration must not be negative (0: to the end)");
+    if (p.ramptime < 0) fail(x.ctx, child(e, "ramptime"), "ramptime must not be negative (s)");
+    if (p.serieini < 0) fail(x.ctx, child(e, "serieini"), "serieini must not be negative (s)");
+    if (p.pistondir.norm() == 0) fail(x.ctx, child(e, "pistondir"), "pistondir is zero");
+    p.pistondir.normalize();
+    if (p.discretization == "stretched" || p.discretization == "cosstretched")
+        x.notes.push_back("piston_spectrum mkbound " + std::to_string(p.mkbound) + ": discretization " + p.discretization +
+                          " is drawn as random (one frequency at a random place in each of " + std::to_string(p.waves) +
+                          " equal bands over [fp/2, 3 fp]; docs/waves.md)");
+    m.spectrum_pistons.push_back(p);
 }
 
 void read_dampingzone(CaseXml& x, const Elem* e, CaseModel& m) {
@@ -205,9 +269,11 @@ void read_dampingcylinder(CaseXml& x, const Elem* e, CaseModel& m) {
 
 void read_wavepaddles(CaseXml& x, const Elem* e, CaseModel& m) {
     if (!active(x, e)) return;
-    for_children(x.ctx, e, {"piston_solitary", "piston"}, [&](const Elem* w) {
+    for_children(x.ctx, e, {"piston_solitary", "piston", "piston_spectrum"}, [&](const Elem* w) {
         if (!active(x, w)) return;
-        if (std::string(w->Name()) == "piston") read_piston_regular(x, w, m);
+        const std::string n = w->Name();
+        if (n == "piston") read_piston_regular(x, w, m);
+        else if (n == "piston_spectrum") read_piston_spectrum(x, w, m);
         else read_piston_solitary(x, w, m);
     });
 }

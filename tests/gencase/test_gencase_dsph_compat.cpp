@@ -699,3 +699,25 @@ TEST(GencaseDsphCompat, ForceGaugesReadTheWeightAndTheHydrostaticThrust) {
     EXPECT_NEAR(fx1, thrust, 0.05 * thrust);
     EXPECT_GT(fx1, 0);   // the water pushes the right wall outwards
 }
+
+// CasePistonSpectrum_Def.xml: an irregular-wave piston with DualSPHysics' default
+// discretization (stretched, drawn as random with a note) and its series outputs (ignored).
+// The run is tests/post/test_irregular_waves_case.cpp.
+TEST(GencaseDsphCompat, PistonSpectrumIsRead) {
+    surge::test::TempDir d;
+    surge::gencase::GenStats st;
+    const auto m = gen_text(d, surge::test::read_file(case_file("CasePistonSpectrum_Def.xml")), &st);
+    ASSERT_EQ(m.spectrum_pistons.size(), 1u);
+    const auto& p = m.spectrum_pistons[0];
+    EXPECT_EQ(p.spectrum, "pierson-moskowitz");   // read in any case
+    EXPECT_EQ(p.discretization, "stretched");     // the default
+    EXPECT_EQ(p.waves, 20);
+    EXPECT_EQ(p.randomseed, 5);
+    EXPECT_EQ(p.start, 0.05);
+    EXPECT_EQ(p.serieini, 1.5);
+    EXPECT_TRUE(p.serieini_autofit);
+    EXPECT_EQ(p.ramptime, 0.5);
+    EXPECT_EQ(p.peakcoef, 3.3);                   // the default
+    EXPECT_TRUE(has_note(st, "discretization stretched is drawn as random"));
+    EXPECT_EQ(count_type(m, ParticleType::Moving), 4u * 25u);   // the piston: x 0.05-0.08, z 0.01-0.25 at dp 0.01
+}

@@ -65,6 +65,8 @@ TEST(GencaseExamples, TankExamplesMatchWaterArea) {
     // The regular-wave flumes: 1.6 m x 0.1 m and 1.8 m x 0.148 m of water in front of the piston.
     expect_fluid_near(gen("regular_waves2d.xml"), 1.6 * 0.1);
     expect_fluid_near(gen("regular_waves2d_mild.xml"), 1.8 * 0.148);
+    // The irregular-wave flume: 2.4 m x 0.148 m.
+    expect_fluid_near(gen("irregular_waves2d.xml"), 2.4 * 0.148);
 }
 
 TEST(GencaseExamples, FlumeExamplesMatchWaterVolume) {

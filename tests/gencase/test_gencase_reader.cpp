@@ -41,6 +41,22 @@ surge::CaseModel gen(const surge::test::TempDir& d, const std::string& xml) {
     surge::test::write_file(d / "c.xml", xml);
     return surge::gencase::generate_case((d / "c.xml").string(), {});
 }
+
+// Each fragment of `bad`, put between `before` and `after` in the tank's execution, is
+// refused on a line of its own with a message that holds the second string.
+void expect_refused(const std::string& casedef_extra, const std::string& before, const std::string& after,
+                    const std::vector<std::pair<std::string, std::string>>& bad) {
+    for (const auto& [fragment, what] : bad) {
+        surge::test::TempDir db;
+        try {
+            gen(db, tank(casedef_extra, before + fragment + after));
+            ADD_FAILURE() << "accepted: " << fragment;
+        } catch (const surge::InputError& e) {
+            EXPECT_GT(e.line(), 0) << e.what();
+            EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
+        }
+    }
+}
 }  // namespace
 
 TEST(GencaseReader, FloatingMotionPistonGaugesParameters) {
@@ -334,13 +350,17 @@ TEST(GencaseReader, RegularPistonAndDampingZone) {
     EXPECT_EQ(b1.redumax, 4);
     EXPECT_TRUE(m.damping_cylinders.empty());   // switched off
 
-    const std::pair<std::string, std::string> bad[] = {
+    const std::vector<std::pair<std::string, std::string>> bad = {
         {R"(<wavepaddles><piston><mkbound value="7" /><depth value="0.3" /><waveheight value="0.05" /></piston></wavepaddles>)",
          "missing or non-positive <waveperiod>"},
         {R"(<wavepaddles><piston><mkbound value="7" /><depth value="0.3" /><waveheight value="0.05" /><waveperiod value="1" /><waveorder value="3" /></piston></wavepaddles>)",
          "waveorder must be 1 or 2"},
         {R"(<wavepaddles><piston_spectrum><mkbound value="7" /></piston_spectrum></wavepaddles>)",
-         "not supported yet"},
+         "missing or non-positive <depth>"},
+        {R"(<wavepaddles><piston_spectrum><mkbound value="7" /><depth value="0.3" /><waveheight value="0.05" /><waveperiod value="1" /><waveorder value="2" /></piston_spectrum></wavepaddles>)",
+         "waveorder 2 is not supported for piston_spectrum"},
+        {R"(<wavepaddles><piston_spectrum><mkbound value="7" /><depth value="0.3" /><waveheight value="0.05" /><waveperiod value="1" /><spectrum value="bretschneider" /></piston_spectrum></wavepaddles>)",
+         "unknown spectrum \"bretschneider\""},
         {R"(<damping><dampingzone><limitmin x="1" y="0" z="0" /><limitmax x="1" y="0" z="0" /></dampingzone></damping>)",
          "limitmax is the same point as limitmin"},
         {R"(<damping><dampingzone><limitmin x="0" y="0" z="0" /><limitmax x="1" y="0" z="0" /><redumax value="-1" /></dampingzone></damping>)",
@@ -360,16 +380,7 @@ TEST(GencaseReader, RegularPistonAndDampingZone) {
         {R"(<damping><dampingbox><limitmin><pointini x="0" y="0" z="0" /><pointend x="1" y="1" z="1" /></limitmin><limitmax><pointini x="0" y="0" z="0" /><pointend x="2" y="-1" z="1" /></limitmax></dampingbox></damping>)",
          "pointend lies below pointini"},
         {R"(<damping><dampingbox><limitmin><pointini x="0" y="0" z="0" /><pointend x="1" y="1" z="1" /></limitmin></dampingbox></damping>)", "missing <limitmax> element"}};
-    for (const auto& [special, what] : bad) {
-        surge::test::TempDir db;
-        try {
-            gen(db, tank(motion, "<special>" + special + "</special>"));
-            ADD_FAILURE() << "accepted: " << special;
-        } catch (const surge::InputError& e) {
-            EXPECT_GT(e.line(), 0) << e.what();
-            EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
-        }
-    }
+    expect_refused(motion, "<special>", "</special>", bad);
 }
 
 // The maxz gauge as _FmtXML_Gauges.xml writes it: distlimit as a value, coefdp or coefh.
@@ -414,19 +425,10 @@ TEST(GencaseReader, ChronoCollision) {
     bool noted = false;
     for (const auto& n : st.notes) noted = noted || n.find("contactmethod 1 (SMC") != std::string::npos;
     EXPECT_TRUE(noted);
-    const std::pair<std::string, std::string> bad[] = {
+    const std::vector<std::pair<std::string, std::string>> bad = {
         {R"(<collision activate="false" />)", "collision activate=\"false\" (bodies without contacts) is not supported"},
         {R"(<collision><contactmethod value="2" /></collision>)", "contactmethod must be 0 (NSC) or 1 (SMC)"}};
-    for (const auto& [chrono, what] : bad) {
-        surge::test::TempDir db;
-        try {
-            gen(db, tank("", "<special><chrono>" + chrono + "</chrono></special>"));
-            ADD_FAILURE() << "accepted: " << chrono;
-        } catch (const surge::InputError& e) {
-            EXPECT_GT(e.line(), 0);
-            EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
-        }
-    }
+    expect_refused("", "<special><chrono>", "</chrono></special>", bad);
 }
 
 // <force> gauges (_FmtXML_Gauges.xml): the target mkbound must name a fixed or moving solid;
@@ -451,19 +453,10 @@ TEST(GencaseReader, ForceGaugesAndSwitchedOffGauges) {
     EXPECT_TRUE(gen(d2, tank("", R"(<special><gauges active="false"><force name="f"><target mkbound="0" /></force></gauges></special>)"))
                     .gauges.empty());
 
-    const std::pair<std::string, std::string> bad[] = {
+    const std::vector<std::pair<std::string, std::string>> bad = {
         {R"(<force name="f" />)", "missing <target> element"},
         {R"(<force name="f"><target /></force>)", "missing attribute mkbound"},
         {R"(<force name="f"><target mkbound="3" /></force>)", "mkbound 3 has no particles"},
         {R"(<force name="f"><target mkbound="4" /></force>)", "is a floating body"}};
-    for (const auto& [gauge, what] : bad) {
-        surge::test::TempDir db;
-        try {
-            gen(db, tank(floating, "<special><gauges>" + gauge + "</gauges></special>"));
-            ADD_FAILURE() << "accepted: " << gauge;
-        } catch (const surge::InputError& e) {
-            EXPECT_GT(e.line(), 0) << e.what();
-            EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
-        }
-    }
+    expect_refused(floating, "<special><gauges>", "</gauges></special>", bad);
 }

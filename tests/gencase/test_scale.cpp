@@ -202,7 +202,13 @@ Kind expected_kind(const XMLElement* e, const std::string& a) {
     if ((el == "pointini" || el == "pointend" || ((el == "point1" || el == "point2") && up == "dampingcylinder")) &&
         is_xyz(a))
         return Kind::Length;
-    if ((el == "limitmin" || el == "limitmax") && a == "radius") return Kind::Length;
+    if ((el == "limitmin" || el == "limitmax") && (a == "radius" || is_xyz(a))) return Kind::Length;
+    if (el == "savemotion" && (a == "xpos" || a == "ypos" || a == "zpos")) return Kind::Length;
+    if (el == "savemotion" && (a == "time" || a == "timedt")) return Kind::Time;
+    if ((up == "piston" || up == "piston_spectrum") && v && (el == "depth" || el == "waveheight")) return Kind::Length;
+    if ((up == "piston" || up == "piston_spectrum") && v &&
+        (el == "start" || el == "duration" || el == "waveperiod" || el == "ramptime" || el == "serieini"))
+        return Kind::Time;
     if (el == "overlimit" && v) return Kind::Length;
     if (el == "redumax" && v) return Kind::Freq;   // a rate: dt redumax stays the same
     // times
@@ -486,6 +492,18 @@ TEST(Scale, EveryNumberOfTheFlumesObeysTheRules) {
     };
     EXPECT_NEAR(massbody(a2), 0.2015 * 400, 1e-12 * 80.6);
     EXPECT_NEAR(massbody(a3), 0.002015 * 8000, 1e-12 * 16.12);
+}
+
+// The wave examples: a regular and an irregular piston, a damping zone, swl gauges.
+TEST(Scale, WaveExamplesObeyTheRules) {
+    TempDir d;
+    for (const char* name : {"regular_waves2d.xml", "irregular_waves2d.xml"}) {
+        const Compared c = compare_files(surge::test::example(name), scaled_example(name, d), 2);
+        EXPECT_TRUE(c.tally.problems.empty()) << name << ":\n" << join(c.tally.problems);
+        EXPECT_GE(c.tally.count(Kind::Length), 15) << name;
+        EXPECT_GE(c.tally.count(Kind::Time), 4) << name;
+        EXPECT_GE(c.tally.count(Kind::Freq), 1) << name;   // redumax
+    }
 }
 
 TEST(Scale, HandWrittenCaseObeysTheRulesIn2D) {

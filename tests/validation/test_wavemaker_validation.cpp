@@ -13,13 +13,17 @@
 //    part of the wave.
 //  - The damping zone leaves a reflected wave below 10 % of the incident one (the issue's
 //    figure); without it the end wall reflects all of it.
+// And an irregular sea (examples/irregular_waves2d.xml), its Hm0 at two gauges against the
+// linear sea the paddle is driven for (the last test).
 // The steep case with waveorder 1 checks the linear transfer function alone, with the same
 // criteria. At kd = 1.185 Madsen's second-order stroke is 0.3 % of the first-order one (the
 // correction changes sign near kd = 1.16), so there both orders make the same wave; the mild
 // case (kd = 1.18) is in the same band. A case that tells the orders apart needs shallower
 // water (at kd = 0.5 and H/d = 0.4 the correction is 25 % of the stroke).
 #include "solitary_wave_check.hpp"
+#include "surge/core/case_file.hpp"
 #include "surge/post/wave_reflection.hpp"
+#include "surge/solver/waves/piston_spectrum.hpp"
 #include "surge/solver/waves/regular_paddle.hpp"
 
 #include <gtest/gtest.h>
@@ -121,4 +125,39 @@ TEST(WavemakerValidation, FirstOrderPistonSteepWave) {
                                   kSteep);
     EXPECT_NEAR(f.gauge_height, kH, 0.05 * kH);
     EXPECT_LT(f.sep.coefficient, 0.10);
+}
+
+// examples/irregular_waves2d.xml: a JONSWAP sea, Hs = 0.04 m (Hs/dp = 10), Tp = 1 s, d = 0.148 m,
+// first order. Over 3-8 s (after the 2 s ramp and the sea's front), at gauges 0.35 and 0.5 m
+// from the piston face, Hm0 = 4 std(eta) of the record is compared with Hm0 of the linear sea
+// the paddle is driven for (IrregularPaddle::elevation at the gauge, same times): the same
+// realisation over the same window, so the difference is the wavemaker's and the flume's, not
+// the sea's sampling variability (7 peak periods alone would scatter Hm0 by ~10 %). The
+// issue's figure: 5 %. SURGE_IRREGULAR_WAVES_CASE=DIR: a finished run (~20 min on 2 cores).
+TEST(WavemakerValidation, IrregularPistonHm0AtTheGauges) {
+    test::TempDir d;
+    const auto c = run_variant("SURGE_IRREGULAR_WAVES_CASE", d, "irregular_waves2d.xml", "", "");
+    const CaseModel m = read_case_file((c / "case.h5").string());
+    ASSERT_EQ(m.spectrum_pistons.size(), 1u);
+    const solver::IrregularPaddle paddle = solver::irregular_paddle(m.spectrum_pistons[0], 9.81);
+    const double t0 = 3.0, t1 = 8.0, hs = m.spectrum_pistons[0].waveheight;
+    for (const char* name : {"x0.45", "x0.6"}) {
+        const test::GaugeSeries g = test::read_gauge_csv(c / "out/gauges" / (std::string(name) + ".csv"), 1e9);
+        ASSERT_FALSE(g.t.empty()) << name;
+        ASSERT_GE(g.t.back(), t1 - 0.02) << name << ": record too short";
+        const double x = std::stod(std::string(name).substr(1)) - kFace;
+        double n = 0, s1 = 0, s2 = 0, q1 = 0, q2 = 0;
+        for (std::size_t i = 0; i < g.t.size(); ++i) {
+            if (g.t[i] < t0 || g.t[i] > t1) continue;
+            const double th = paddle.elevation(g.t[i], x);
+            n += 1, s1 += g.z[i], s2 += g.z[i] * g.z[i], q1 += th, q2 += th * th;
+        }
+        const double measured = 4 * std::sqrt(s2 / n - (s1 / n) * (s1 / n));
+        const double theory = 4 * std::sqrt(q2 / n - (q1 / n) * (q1 / n));
+        std::cout << "irregular waves, gauge " << name << ": Hm0 " << measured << " m, the linear sea's " << theory
+                  << " m over " << t0 << "-" << t1 << " s (" << 100 * (measured / theory - 1) << " %); Hs " << hs
+                  << " m\n";
+        ::testing::Test::RecordProperty(std::string("hm0_error_pct_") + name, std::to_string(100 * (measured / theory - 1)));
+        EXPECT_NEAR(measured, theory, 0.05 * theory) << name;
+    }
 }

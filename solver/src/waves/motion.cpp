@@ -3,6 +3,7 @@
 #include "surge/core/errors.hpp"
 #include "surge/solver/waves/piston_driver.hpp"
 #include "surge/solver/waves/piston_regular.hpp"
+#include "surge/solver/waves/piston_spectrum.hpp"
 
 #include <algorithm>
 #include <iterator>
@@ -263,6 +264,9 @@ std::vector<std::unique_ptr<PoseDriver>> make_drivers(const CaseModel& model) {
             p, gravity, std::vector<int>{absolute_mkbound(model, p.mkbound)}));
     for (const auto& p : model.regular_pistons)
         out.push_back(std::make_unique<PistonRegularDriver>(
+            p, gravity, std::vector<int>{absolute_mkbound(model, p.mkbound)}));
+    for (const auto& p : model.spectrum_pistons)
+        out.push_back(std::make_unique<PistonSpectrumDriver>(
             p, gravity, std::vector<int>{absolute_mkbound(model, p.mkbound)}));
     for (const auto& g : model.motions) {
         std::vector<int> mks;

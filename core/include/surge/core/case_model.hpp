@@ -185,6 +185,27 @@ struct PistonRegular {
     double ramp = 0;            // periods
 };
 
+// execution/special/wavepaddles/piston_spectrum: irregular waves of a JONSWAP or
+// Pierson-Moskowitz spectrum, first order (solver/waves/irregular_paddle.hpp).
+struct PistonSpectrum {
+    int mkbound = 0;
+    double start = 0;
+    double duration = 0;        // 0: to the end of the run
+    double depth = 0;
+    Vec3 pistondir{1, 0, 0};
+    std::string spectrum = "jonswap";        // or "pierson-moskowitz"
+    std::string discretization = "stretched"; // regular, random, stretched, cosstretched
+    double waveheight = 0;      // significant height Hs = Hm0
+    double waveperiod = 0;      // peak period Tp
+    double gainstroke = 1;
+    double peakcoef = 3.3;      // JONSWAP gamma
+    int waves = 50;             // number of components
+    int randomseed = 0;
+    double serieini = 0;        // s into the series where the paddle starts
+    bool serieini_autofit = false;
+    double ramptime = 0;        // s
+};
+
 // execution/special/damping/dampingzone: fluid velocity reduced between two planes
 // (solver/waves/damping_zone.hpp). The optional domain restricts it to a prism: a polygon in
 // x-y (domain_xy, its corners in order) between domain_zmin and domain_zmax.
@@ -320,6 +341,7 @@ struct CaseModel {
     std::vector<MotionGroup> motions;
     std::vector<PistonSolitary> pistons;
     std::vector<PistonRegular> regular_pistons;
+    std::vector<PistonSpectrum> spectrum_pistons;
     std::vector<DampingZone> damping;
     std::vector<DampingBox> damping_boxes;
     std::vector<DampingCylinder> damping_cylinders;

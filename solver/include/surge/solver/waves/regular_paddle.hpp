@@ -41,6 +41,8 @@ struct RegularWaveParams {
 
 // Wave number of w^2 = g k tanh(k d) (Newton from the Eckart 1952 approximation).
 double dispersion_wavenumber(double omega, double depth, double gravity);
+// Biesel's piston transfer function m1 = H / S = 2 sinh^2(kd) / (sinh(kd) cosh(kd) + kd).
+double piston_transfer(double kd);
 
 class RegularPaddle {
 public:

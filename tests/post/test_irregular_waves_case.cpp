@@ -1,0 +1,39 @@
+// tests/gencase/cases/CasePistonSpectrum_Def.xml (an irregular-wave piston) in the default
+// suite: gencase and 0.3 s of run. The piston's particles stand where the irregular paddle
+// (waves/irregular_paddle.hpp) puts them at the part's time, to float precision of the part
+// file, and the paddle has moved. The validation of the waves it makes is
+// tests/validation/test_wavemaker_validation.cpp (examples/irregular_waves2d.xml).
+#include "solitary_wave_check.hpp"
+#include "surge/post/parts.hpp"
+#include "surge/solver/waves/piston_spectrum.hpp"
+
+#include <gtest/gtest.h>
+
+#include <map>
+
+using namespace surge;
+
+TEST(IrregularWavesCase, PistonFollowsTheTheoryInAShortRun) {
+    test::TempDir d;
+    const auto xml = test::source_dir() / "tests/gencase/cases/CasePistonSpectrum_Def.xml";
+    const auto c = d / "case";
+    auto r = test::run_surge("gencase '" + xml.string() + "' '" + c.string() + "' --quiet");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    r = test::run_surge("run '" + c.string() + "' --tmax 0.3 --tout 0.3 --no-vtk --threads 1");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const post::RunFolder run(c);
+    ASSERT_EQ(run.part_files().size(), 2u);
+    const post::Part first = run.read(0), last = run.read(1);
+    const CaseModel& m = run.config();
+    ASSERT_EQ(m.spectrum_pistons.size(), 1u);
+    const solver::IrregularPaddle paddle = solver::irregular_paddle(m.spectrum_pistons[0], 9.81);
+    const double x = paddle.displacement(last.time);
+    ASSERT_GT(std::abs(x), 1e-4) << "the paddle has hardly moved by t = " << last.time;
+    std::map<std::uint32_t, double> x0;
+    for (std::size_t i = 0; i < first.size(); ++i)
+        if (first.type[i] == ParticleType::Moving) x0[first.id[i]] = first.pos[3 * i];
+    ASSERT_EQ(x0.size(), 4u * 25u);
+    for (std::size_t i = 0; i < last.size(); ++i)
+        if (last.type[i] == ParticleType::Moving)
+            EXPECT_NEAR(last.pos[3 * i] - x0[last.id[i]], x, 1e-6) << "particle " << last.id[i];
+}
