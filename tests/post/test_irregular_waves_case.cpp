@@ -3,13 +3,12 @@
 // (waves/irregular_paddle.hpp) puts them at the part's time, to float precision of the part
 // file, and the paddle has moved. The validation of the waves it makes is
 // tests/validation/test_wavemaker_validation.cpp (examples/irregular_waves2d.xml).
+#include "piston_check.hpp"
 #include "solitary_wave_check.hpp"
 #include "surge/post/parts.hpp"
 #include "surge/solver/waves/piston_spectrum.hpp"
 
 #include <gtest/gtest.h>
-
-#include <map>
 
 using namespace surge;
 
@@ -29,11 +28,5 @@ TEST(IrregularWavesCase, PistonFollowsTheTheoryInAShortRun) {
     const solver::IrregularPaddle paddle = solver::irregular_paddle(m.spectrum_pistons[0], 9.81);
     const double x = paddle.displacement(last.time);
     ASSERT_GT(std::abs(x), 1e-4) << "the paddle has hardly moved by t = " << last.time;
-    std::map<std::uint32_t, double> x0;
-    for (std::size_t i = 0; i < first.size(); ++i)
-        if (first.type[i] == ParticleType::Moving) x0[first.id[i]] = first.pos[3 * i];
-    ASSERT_EQ(x0.size(), 4u * 25u);
-    for (std::size_t i = 0; i < last.size(); ++i)
-        if (last.type[i] == ParticleType::Moving)
-            EXPECT_NEAR(last.pos[3 * i] - x0[last.id[i]], x, 1e-6) << "particle " << last.id[i];
+    EXPECT_EQ(test::expect_pistons_moved(first, last, x), 4u * 25u);
 }

@@ -3,6 +3,7 @@
 // paddle theory puts them at the last part's time (to float precision of the part file),
 // and the gauge 0.25 m ahead of the piston has not yet seen the ramped wave (within 1 mm of
 // still water). The full validation is tests/validation/test_wavemaker_validation.cpp.
+#include "piston_check.hpp"
 #include "solitary_wave_check.hpp"
 #include "surge/post/parts.hpp"
 #include "surge/solver/waves/piston_regular.hpp"
@@ -23,13 +24,7 @@ TEST(RegularWavesCase, PistonFollowsTheTheoryInAShortRun) {
     const solver::RegularPaddle paddle = solver::regular_paddle(m.regular_pistons[0], 9.81);
     const double x = paddle.displacement(last.time);
     ASSERT_GT(std::abs(x), 1e-4) << "the paddle has hardly moved by t = " << last.time;
-    std::map<std::uint32_t, double> x0;
-    for (std::size_t i = 0; i < first.size(); ++i)
-        if (first.type[i] == ParticleType::Moving) x0[first.id[i]] = first.pos[3 * i];
-    ASSERT_EQ(x0.size(), 200u);
-    for (std::size_t i = 0; i < last.size(); ++i)
-        if (last.type[i] == ParticleType::Moving)
-            EXPECT_NEAR(last.pos[3 * i] - x0[last.id[i]], x, 1e-6) << "particle " << last.id[i];
+    EXPECT_EQ(test::expect_pistons_moved(first, last, x), 200u);
     const test::GaugeSeries g = test::read_gauge_csv(c / "out/gauges/x0.35.csv", 1e9);
     ASSERT_GE(g.z.size(), 30u);
     for (double z : g.z) EXPECT_NEAR(z, g.z.front(), 1e-3);
