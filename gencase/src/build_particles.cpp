@@ -364,13 +364,14 @@ void build_particles(CaseXml& x, CaseModel& m, const Lattice& lat, const Geometr
     }
     // casedef/initials, before the densities and normals that depend on the positions.
     if (!x.initials.empty()) {
-        apply_initials(x, m, x.initials);
+        apply_initials(x, m, x.initials, false);
         lo = Vec3::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
         for (std::size_t i = 0; i < n; ++i) lo = lo.cwiseMin(p.position(i)), hi = hi.cwiseMax(p.position(i));
     }
     st.particles_min = lo;
     st.particles_max = hi;
     set_density(m, lat, groups);
+    if (!x.initials.empty()) apply_initials(x, m, x.initials, true);   // densityuniform
     set_domain(x, m, lo, hi);   // before the normals: a periodic period is the domain's extent
     compute_normals(m, groups, geo, st);
     resolve_floatings(x, m, groups, geo);

@@ -31,7 +31,7 @@ struct Material {
 
 // One operation of casedef/initials (initials.hpp).
 struct InitialOp {
-    enum class Kind { Velocity, MoveRandom } kind = Kind::Velocity;
+    enum class Kind { Velocity, MoveRandom, Move, Density } kind = Kind::Velocity;
     const xml::Elem* elem = nullptr;
     bool fluid = true;                 // mkfluid (true) or mkbound (false)
     std::vector<int> mks;              // empty: every particle of that kind
@@ -43,6 +43,8 @@ struct InitialOp {
     // MoveRandom: each coordinate moved by a uniform value in [-d, d].
     unsigned seed = 0;
     Vec3 d{0, 0, 0};
+    Vec3 shift{0, 0, 0};               // Move: the displacement, m
+    double rho = 0;                    // Density (densityuniform): kg/m^3
     std::size_t applied = 0;           // particles changed (for the note)
 };
 

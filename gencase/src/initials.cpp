@@ -99,22 +99,38 @@ std::string g4(double v) {
 void read_initials(CaseXml& x, const Elem* e, std::vector<InitialOp>& ops) {
     if (!attr_bool(x.ctx, e, "active", true)) return;
     // The other initials of GenCase are refused by the table (xml_schema.cpp) with its reason.
-    for_children(x.ctx, e, {"velocity", "moverandom"}, [&](const Elem* k) {
+    for_children(x.ctx, e, {"velocity", "moverandom", "move", "densityuniform"}, [&](const Elem* k) {
         const std::string n = k->Name();
         if (!attr_bool(x.ctx, k, "active", true)) return;
         InitialOp op;
         op.elem = k;
+        if (n == "move" && has_attr(k, "mkbound"))
+            fail(x.ctx, k, "move of boundary particles is not supported: Surge's normals and collision shapes come "
+                           "from the drawn solids (expected mkfluid; move a solid with <move> before drawing it)");
         read_mks(x, k, op, n == "moverandom");
         read_onlypos(x, k, op);
         if (n == "velocity") read_velocity(x, k, op);
-        else read_moverandom(x, k, op);
+        else if (n == "moverandom") read_moverandom(x, k, op);
+        else if (n == "move") {
+            op.kind = InitialOp::Kind::Move;
+            for_children(x.ctx, k, {"onlypos"}, [](const Elem*) {});
+            op.shift = attr_vec3(x.ctx, k);
+        } else {
+            op.kind = InitialOp::Kind::Density;
+            for_children(x.ctx, k, {"onlypos"}, [](const Elem*) {});
+            op.rho = req_double(x.ctx, k, "rhop");
+            if (!(op.rho > 0)) fail(x.ctx, k, "rhop must be positive (kg/m^3)");
+        }
         ops.push_back(op);
     });
 }
 
-void apply_initials(CaseXml& x, CaseModel& m, std::vector<InitialOp>& ops) {
+void apply_initials(CaseXml& x, CaseModel& m, std::vector<InitialOp>& ops, bool densities) {
     ParticleArrays& p = m.particles;
     for (InitialOp& op : ops) {
+        if ((op.kind == InitialOp::Kind::Density) != densities) continue;
+        if (op.kind == InitialOp::Kind::Move && m.dim == 2 && op.shift.y() != 0)
+            fail(x.ctx, op.elem, "a 2-D case cannot move particles out of its plane (expected y=\"0\")");
         // Selected: fluid or boundary, mk in the list, position within onlypos.
         std::vector<bool> mk_on(65536, op.mks.empty());
         const int first = op.fluid ? m.mkfluidfirst : m.mkboundfirst;
@@ -130,6 +146,10 @@ void apply_initials(CaseXml& x, CaseModel& m, std::vector<InitialOp>& ops) {
                 const double z = r.z();
                 const Vec3 v = op.profile == 0 ? op.vec : (op.a * z * z + op.b * z + op.c) * op.dir;
                 for (int a = 0; a < 3; ++a) p.vel[3 * i + a] = static_cast<float>(v[a]);
+            } else if (op.kind == InitialOp::Kind::Move) {
+                for (int a = 0; a < 3; ++a) p.pos[3 * i + a] += op.shift[a];
+            } else if (op.kind == InitialOp::Kind::Density) {
+                p.rho[i] = static_cast<float>(op.rho);
             } else {
                 for (int a = 0; a < 3; ++a) {
                     const double u = uniform();  // drawn for every axis: the sequence does not depend on dim
@@ -140,10 +160,14 @@ void apply_initials(CaseXml& x, CaseModel& m, std::vector<InitialOp>& ops) {
         }
         if (op.applied == 0)
             fail(x.ctx, op.elem, "selects no particle (check mkfluid/mkbound and onlypos)");
-        const std::string what = op.kind == InitialOp::Kind::Velocity
-                                     ? "initial velocity set"
-                                     : "moved at random by up to (" + g4(op.d.x()) + ", " + (m.dim == 2 ? "0" : g4(op.d.y())) +
-                                           ", " + g4(op.d.z()) + ") m";
+        std::string what;
+        if (op.kind == InitialOp::Kind::Velocity) what = "initial velocity set";
+        else if (op.kind == InitialOp::Kind::Move)
+            what = "moved by (" + g4(op.shift.x()) + ", " + g4(op.shift.y()) + ", " + g4(op.shift.z()) + ") m";
+        else if (op.kind == InitialOp::Kind::Density) what = "density set to " + g4(op.rho) + " kg/m^3";
+        else
+            what = "moved at random by up to (" + g4(op.d.x()) + ", " + (m.dim == 2 ? "0" : g4(op.d.y())) + ", " +
+                   g4(op.d.z()) + ") m";
         x.notes.push_back("initials <" + std::string(op.elem->Name()) + "> (line " + std::to_string(op.elem->GetLineNum()) +
                           "): " + what + " for " + std::to_string(op.applied) + " particles");
     }

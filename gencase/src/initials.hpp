@@ -6,6 +6,9 @@
 //                                               velocity3 the parabola through three points,
 //                                               both extrapolated (DualSPHysics JDsInitialize)
 //   <moverandom mkfluid|mkbound randomseed dpxyz|dpx,dpy,dpz/>  random displacements
+//   <move mkfluid x y z/>                      every selected particle moved by (x, y, z)
+//   <densityuniform mkfluid rhop/>              the density set to rhop (after the
+//                                               hydrostatic initial densities)
 // Each may carry <onlypos><posmin/><posmax/></onlypos> and active="false".
 #pragma once
 
@@ -16,7 +19,9 @@ namespace surge::gencase {
 // Reads <initials> into x.initials (InitialOp, case_reader.hpp).
 void read_initials(CaseXml& x, const xml::Elem* e, std::vector<InitialOp>& ops);
 
-// Applies the operations to m.particles (positions, velocities) and adds one note each.
-void apply_initials(CaseXml& x, CaseModel& m, std::vector<InitialOp>& ops);
+// Applies the operations to m.particles and adds one note each: those on positions and
+// velocities (densities false), before the densities are set; the densityuniform ones
+// (densities true), after.
+void apply_initials(CaseXml& x, CaseModel& m, std::vector<InitialOp>& ops, bool densities);
 
 }  // namespace surge::gencase

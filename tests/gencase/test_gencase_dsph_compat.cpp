@@ -312,7 +312,7 @@ TEST(GencaseDsphCompat, InitialsVelocityProfilesAndMoveRandom) {
 
     const std::string f = "CaseInitials_Def.xml";
     EXPECT_NE(error_of(variant(f, {{"<moverandom mkfluid=\"1\"", "<densitydepth mkfluid=\"1\" /><moverandom mkfluid=\"1\""}}))
-                  .find("<densitydepth>: not supported: Surge applies <velocity> and <moverandom>"), std::string::npos);
+                  .find("<densitydepth>: not supported: Surge applies <velocity>, <moverandom>, <move> (fluid) and <densityuniform>"), std::string::npos);
     EXPECT_NE(error_of(variant(f, {{"<posmin x=\"1.5\" />", "<posmin x=\"5\" />"}})).find("<velocity>: selects no particle"),
               std::string::npos);
     EXPECT_NE(error_of(variant(f, {{"v2=\"1\" z=\"0\" z2=\"0.4\"", "v2=\"1\" z=\"0.4\" z2=\"0.4\""}})).find("z and z2 must differ"),
@@ -439,7 +439,7 @@ TEST(GencaseDsphCompat, CheckListsEveryElementWithItsStatus) {
     expect("casedef/_floatings", 37, "ignored", "switched off");
     expect("casedef/geometry/commands/mainlist/drawbox@colour", 25, "ignored", "not read by Surge");
     expect("execution/parameters/parameter[SavePosDouble]", 50, "ignored", "output setting");
-    expect("casedef/initials/densityuniform", 41, "refused", "not supported: Surge applies <velocity> and <moverandom>");
+    expect("casedef/initials/densitydepth", 41, "refused", "not supported: Surge applies <velocity>, <moverandom>, <move> (fluid) and <densityuniform>");
     expect("casedef/geometry/commands/mainlist/drawellipsoid", 30, "refused", "unknown element inside <mainlist>");
     EXPECT_TRUE(check_line(o, "casedef/_floatings/floating").empty()) << "a switched-off element's content is not listed";
     // Every element of the file has a line: 50 elements less the contents of _floatings and of
@@ -456,7 +456,7 @@ TEST(GencaseDsphCompat, CheckListsEveryElementWithItsStatus) {
     surge::test::TempDir d;
     surge::test::write_file(d / "ok_Def.xml",
                             variant("CaseCheckClasses_Def.xml",
-                                    {{"<densityuniform mkfluid=\"0\" rhop=\"1000.5\" />", ""},
+                                    {{"<densitydepth mkfluid=\"0\" />", ""},
                                      {"<drawellipsoid radius=\"0.05\"><point x=\"0.5\" y=\"0\" z=\"0.5\" /></drawellipsoid>", ""}}));
     const auto ok = surge::test::run_surge("gencase --check '" + (d / "ok_Def.xml").string() + "'");
     EXPECT_EQ(ok.exit_code, 0) << ok.output;
@@ -720,4 +720,48 @@ TEST(GencaseDsphCompat, PistonSpectrumIsRead) {
     EXPECT_EQ(p.peakcoef, 3.3);                   // the default
     EXPECT_TRUE(has_note(st, "discretization stretched is drawn as random"));
     EXPECT_EQ(count_type(m, ParticleType::Moving), 4u * 25u);   // the piston: x 0.05-0.08, z 0.01-0.25 at dp 0.01
+}
+
+// <initials><move> (fluid) and <densityuniform>, each with <onlypos>, on CaseInitials_Def.xml:
+// against the case without them, exactly the selected particles move by the given vector,
+// or get the given density in place of the hydrostatic one; a boundary <move> is refused.
+TEST(GencaseDsphCompat, InitialsMoveAndDensityUniform) {
+    surge::test::TempDir d0, d1;
+    const auto base = gen_text(d0, surge::test::read_file(case_file("CaseInitials_Def.xml")));
+    surge::gencase::GenStats st;
+    const auto m = gen_text(d1, variant("CaseInitials_Def.xml",
+                                        {{"<moverandom mkfluid=\"1\"",
+                                          "<move mkfluid=\"0\" x=\"0.004\" y=\"0\" z=\"-0.003\"><onlypos><posmax x=\"0.5\" /></onlypos></move>"
+                                          "<densityuniform mkfluid=\"1\" rhop=\"1003\"><onlypos><posmin x=\"1.5\" /></onlypos></densityuniform>"
+                                          "<moverandom mkfluid=\"1\""}}),
+                            &st);
+    ASSERT_EQ(m.particles.size(), base.particles.size());
+    std::size_t moved = 0, dense = 0;
+    for (std::size_t i = 0; i < m.particles.size(); ++i) {
+        const Vec3 r0 = base.particles.position(i), r = m.particles.position(i);
+        const bool fluid0 = base.particles.type[i] == ParticleType::Fluid && base.particles.mk[i] == base.mkfluidfirst;
+        const bool fluid1 = base.particles.type[i] == ParticleType::Fluid && base.particles.mk[i] == base.mkfluidfirst + 1;
+        if (fluid0 && r0.x() <= 0.5) {
+            EXPECT_LE((r - r0 - Vec3(0.004, 0, -0.003)).norm(), 1e-15) << i;
+            ++moved;
+        } else {
+            EXPECT_EQ(r, r0) << i;
+        }
+        if (fluid1 && r0.x() >= 1.5) {
+            EXPECT_EQ(m.particles.rho[i], 1003.0f) << i;
+            ++dense;
+        } else if (!(fluid0 && r0.x() <= 0.5)) {
+            EXPECT_EQ(m.particles.rho[i], base.particles.rho[i]) << i;
+        }
+    }
+    // mkfluid 0 lies on the lattice x = -0.1 + k 0.02 from x = 0.02 (the left wall takes x = 0)
+    // in 20 rows (z = 0.02 ... 0.4): 25 columns up to x = 0.5. mkfluid 1's selection is
+    // counted from the base case's positions (its random jitter comes later in the file).
+    EXPECT_EQ(moved, 25u * 20u);
+    EXPECT_GT(dense, 0u);
+    EXPECT_TRUE(has_note(st, "moved by (0.004, 0, -0.003) m for 500 particles"));
+    EXPECT_TRUE(has_note(st, "density set to 1003 kg/m^3"));
+    EXPECT_NE(error_of(variant("CaseInitials_Def.xml", {{"<moverandom mkfluid=\"1\"", "<move mkbound=\"0\" x=\"0.1\" /><moverandom mkfluid=\"1\""}}))
+                  .find("move of boundary particles is not supported"),
+              std::string::npos);
 }
