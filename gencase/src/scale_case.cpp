@@ -163,6 +163,33 @@ std::vector<Rule> motion_rules() {
               file("mvrectfile"), file("mvfile"), file("mvpredef"), rot_file}}};
 }
 
+// casedef/initials as gencase reads them (velocity, moverandom, move, densityuniform): the
+// selection box and displacements are lengths, velocities scale as velocities; the profiles'
+// z are lengths and their v velocities.
+std::vector<Rule> initials_rules() {
+    const Rule onlypos{"onlypos", {{"active", Dim::Text}}, {vec("posmin", Dim::Length), vec("posmax", Dim::Length)}};
+    const std::vector<Attr> select = {{"mkfluid", Dim::Text}, {"mkbound", Dim::Text}, {"active", Dim::Text}};
+    auto with = [&](std::vector<Attr> more) {
+        more.insert(more.end(), select.begin(), select.end());
+        return more;
+    };
+    return {
+        {"velocity", with({{"x", Dim::Velocity}, {"y", Dim::Velocity}, {"z", Dim::Velocity}}),
+         {onlypos, vec("direction", Dim::None), {"velocity", {{"v", Dim::Velocity}}, {}},
+          {"velocity2", {{"v", Dim::Velocity}, {"v2", Dim::Velocity}, {"z", Dim::Length}, {"z2", Dim::Length}}, {}},
+          {"velocity3",
+           {{"v", Dim::Velocity}, {"v2", Dim::Velocity}, {"v3", Dim::Velocity}, {"z", Dim::Length}, {"z2", Dim::Length},
+            {"z3", Dim::Length}},
+           {}}}},
+        {"moverandom",
+         with({{"randomseed", Dim::None}, {"dpxyz", Dim::Length}, {"dpx", Dim::Length}, {"dpy", Dim::Length},
+               {"dpz", Dim::Length}}),
+         {onlypos}},
+        {"move", with({{"x", Dim::Length}, {"y", Dim::Length}, {"z", Dim::Length}}), {onlypos}},
+        {"densityuniform", with({{"rhop", Dim::None}}), {onlypos}},
+    };
+}
+
 std::vector<Rule> casedef_rules() {
     return {
         {"constantsdef",
@@ -199,6 +226,7 @@ std::vector<Rule> casedef_rules() {
           material_rule("property", {{"name", Dim::Text}}),
           {"propertyfile", {{"file", Dim::Path}, {"path", Dim::Text}}, {}}}},
         {"motion", {}, motion_rules()},
+        {"initials", {{"active", Dim::Text}}, initials_rules()},
     };
 }
 

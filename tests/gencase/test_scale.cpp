@@ -198,7 +198,15 @@ Kind expected_kind(const XMLElement* e, const std::string& a) {
     if (el == "pointdp" && v) return Kind::Length;
     if (up == "piston_solitary" && v && (el == "depth" || el.rfind("waveheight", 0) == 0)) return Kind::Length;
     if ((el == "center" || el == "axisp1" || el == "axisp2" || el == "ampl") && is_xyz(a)) return Kind::Length;
+    if ((el == "posmin" || el == "posmax") && up == "onlypos" && is_xyz(a)) return Kind::Length;
     if (el == "posmin" || el == "posmax") return Kind::DomainLength;
+    // casedef/initials: velocities, the profiles' heights, displacements
+    if (el == "velocity" && up == "initials" && is_xyz(a)) return Kind::Velocity;
+    if ((el == "velocity" && up == "velocity") || el == "velocity2" || el == "velocity3") {
+        if (a[0] == 'v') return Kind::Velocity;
+        if (a[0] == 'z') return Kind::Length;
+    }
+    if (el == "moverandom" && a.rfind("dp", 0) == 0) return Kind::Length;
     if ((el == "pointini" || el == "pointend" || ((el == "point1" || el == "point2") && up == "dampingcylinder")) &&
         is_xyz(a))
         return Kind::Length;
@@ -492,6 +500,25 @@ TEST(Scale, EveryNumberOfTheFlumesObeysTheRules) {
     };
     EXPECT_NEAR(massbody(a2), 0.2015 * 400, 1e-12 * 80.6);
     EXPECT_NEAR(massbody(a3), 0.002015 * 8000, 1e-12 * 16.12);
+}
+
+// casedef/initials (velocity vectors and profiles, moverandom, move, densityuniform, with
+// onlypos): every number obeys the rules, and the scaled case's particles are the original's
+// at S times the positions (moverandom's displacements and move's vector scale with them).
+TEST(Scale, InitialsScaleAsTheirDimensions) {
+    TempDir d;
+    std::string xml = surge::test::read_file(surge::test::source_dir() / "tests/gencase/cases/CaseInitials_Def.xml");
+    const std::string at = "<moverandom mkfluid=\"1\"";
+    ASSERT_NE(xml.find(at), std::string::npos);
+    xml.insert(xml.find(at), "<move mkfluid=\"0\" x=\"0.004\" y=\"0\" z=\"0\"><onlypos><posmax x=\"0.5\" /></onlypos></move>"
+                             "<densityuniform mkfluid=\"1\" rhop=\"1003\" />\n            ");
+    surge::test::write_file(d / "ini.xml", xml);
+    const auto r = scale(d / "ini.xml", "20", d / "ini_x20.xml");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const Compared c = compare_files(d / "ini.xml", d / "ini_x20.xml", 2);
+    EXPECT_TRUE(c.tally.problems.empty()) << join(c.tally.problems);
+    EXPECT_GE(c.tally.count(Kind::Velocity), 8);   // x, y, z of two vectors, v and v2
+    expect_same_particles_scaled(d / "ini.xml", d / "ini_x20.xml", d);
 }
 
 // The wave examples: a regular and an irregular piston, a damping zone, swl gauges.
