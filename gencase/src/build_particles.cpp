@@ -376,24 +376,22 @@ void build_particles(CaseXml& x, CaseModel& m, const Lattice& lat, const Geometr
     compute_normals(m, groups, geo, st);
     resolve_floatings(x, m, groups, geo);
     m.solids = geo.solids;
-    // Every mkbound used by a motion, wavemaker or contact setting should exist.
-    auto has_mk = [&](int v) {
+    // Every mkbound used by a motion, wavemaker, force gauge or contact setting should exist.
+    auto bound_mk = [&](int v) -> const MkInfo* {
         for (const auto& i : m.mks)
-            if (i.type != ParticleType::Fluid && i.mkvalue == v) return true;
-        return false;
+            if (i.type != ParticleType::Fluid && i.mkvalue == v) return &i;
+        return nullptr;
     };
     for (const auto& g : m.motions)
-        if (!has_mk(g.ref)) x.warnings.push_back("motion ref " + std::to_string(g.ref) + " moves no particles");
+        if (!bound_mk(g.ref)) x.warnings.push_back("motion ref " + std::to_string(g.ref) + " moves no particles");
     for (int mb : m.wavemaker_mkbounds())
-        if (!has_mk(mb))
+        if (!bound_mk(mb))
             throw InputError(x.ctx.file, 0, "wavepaddles", "piston mkbound " + std::to_string(mb) + " has no particles");
     // A force gauge measures fixed or moving particles; a floating body's force is in
     // out/floating.csv already.
     for (const auto& [index, target] : x.force_targets) {
         const int mb = m.gauges[index].mkbound;
-        const MkInfo* info = nullptr;
-        for (const auto& i : m.mks)
-            if (i.type != ParticleType::Fluid && i.mkvalue == mb) info = &i;
+        const MkInfo* info = bound_mk(mb);
         if (!info) xml::fail(x.ctx, target, "mkbound " + std::to_string(mb) + " has no particles (expected the mkbound of a fixed or moving solid)");
         if (info->type == ParticleType::Floating)
             xml::fail(x.ctx, target, "mkbound " + std::to_string(mb) + " is a floating body, whose fluid force Surge writes to out/floating.csv (expected a fixed or moving solid)");

@@ -14,6 +14,13 @@ using namespace xml;
 namespace {
 bool active(const CaseXml& x, const Elem* e) { return attr_bool(x.ctx, e, "active", true); }
 
+// An attribute's text in lower case (DualSPHysics reads these words in any case).
+std::string lowered(const Elem* e, const char* name) {
+    std::string v = attr_str(e, name);
+    for (char& c : v) c = char(std::tolower(static_cast<unsigned char>(c)));
+    return v;
+}
+
 void read_piston_solitary(CaseXml& x, const Elem* e, CaseModel& m) {
     PistonSolitary ps;
     int waves = 1;
@@ -61,36 +68,58 @@ void read_piston_solitary(CaseXml& x, const Elem* e, CaseModel& m) {
     m.pistons.push_back(ps);
 }
 
+// What the regular and the irregular piston share: the children read alike and the checks
+// of what they give. `read_piston_common` returns false for a child that is none of them.
+struct PistonSeen {
+    bool mkbound = false, depth = false, height = false, period = false;
+};
+
+template <class Piston>
+bool read_piston_common(CaseXml& x, const Elem* k, Piston& p, PistonSeen& seen) {
+    const std::string n = k->Name();
+    if (n == "mkbound") { p.mkbound = attr_int(x.ctx, k, "value", 0); seen.mkbound = true; }
+    else if (n == "start") p.start = value_of(x.ctx, k);
+    else if (n == "duration") p.duration = value_of(x.ctx, k);
+    else if (n == "depth") { p.depth = value_of(x.ctx, k); seen.depth = true; }
+    else if (n == "pistondir") p.pistondir = attr_vec3(x.ctx, k, Vec3(1, 0, 0));
+    else if (n == "waveheight") { p.waveheight = value_of(x.ctx, k); seen.height = true; }
+    else if (n == "waveperiod") { p.waveperiod = value_of(x.ctx, k); seen.period = true; }
+    else if (n == "gainstroke") p.gainstroke = value_of(x.ctx, k);
+    else return false;
+    return true;
+}
+
+// `height`, `period`: what the messages add after <waveheight>, <waveperiod>. Normalises
+// pistondir.
+template <class Piston>
+void check_piston_common(CaseXml& x, const Elem* e, Piston& p, const PistonSeen& seen, const std::string& height,
+                         const std::string& period) {
+    if (!seen.mkbound) fail(x.ctx, e, "missing <mkbound>");
+    if (!seen.depth || !(p.depth > 0)) fail(x.ctx, e, "missing or non-positive <depth>");
+    if (!seen.height || !(p.waveheight > 0)) fail(x.ctx, e, "missing or non-positive <waveheight>" + height);
+    if (!seen.period || !(p.waveperiod > 0)) fail(x.ctx, e, "missing or non-positive <waveperiod>" + period);
+    if (p.duration < 0) fail(x.ctx, child(e, "duration"), "duration must not be negative (0: to the end)");
+    if (p.pistondir.norm() == 0) fail(x.ctx, child(e, "pistondir"), "pistondir is zero");
+    p.pistondir.normalize();
+}
+
 // <piston>: regular waves (DualSPHysics' JWavePaddles defaults: start 0, duration 0 = to
 // the end, waveorder 1, gainstroke 1, phase 0, ramp 0).
 void read_piston_regular(CaseXml& x, const Elem* e, CaseModel& m) {
     PistonRegular p;
-    bool has_mk = false, has_depth = false, has_h = false, has_t = false;
+    PistonSeen seen;
     for_children(x.ctx, e, {"mkbound", "start", "duration", "depth", "pistondir", "waveorder", "waveheight",
                             "waveperiod", "gainstroke", "phase", "ramp", "savemotion"}, [&](const Elem* k) {
+        if (read_piston_common(x, k, p, seen)) return;
         const std::string n = k->Name();
-        if (n == "mkbound") { p.mkbound = attr_int(x.ctx, k, "value", 0); has_mk = true; }
-        else if (n == "start") p.start = value_of(x.ctx, k);
-        else if (n == "duration") p.duration = value_of(x.ctx, k);
-        else if (n == "depth") { p.depth = value_of(x.ctx, k); has_depth = true; }
-        else if (n == "pistondir") p.pistondir = attr_vec3(x.ctx, k, Vec3(1, 0, 0));
-        else if (n == "waveorder") p.waveorder = attr_int(x.ctx, k, "value", 1);
-        else if (n == "waveheight") { p.waveheight = value_of(x.ctx, k); has_h = true; }
-        else if (n == "waveperiod") { p.waveperiod = value_of(x.ctx, k); has_t = true; }
-        else if (n == "gainstroke") p.gainstroke = value_of(x.ctx, k);
+        if (n == "waveorder") p.waveorder = attr_int(x.ctx, k, "value", 1);
         else if (n == "phase") p.phase = value_of(x.ctx, k);
         else if (n == "ramp") p.ramp = value_of(x.ctx, k);
     });
-    if (!has_mk) fail(x.ctx, e, "missing <mkbound>");
-    if (!has_depth || !(p.depth > 0)) fail(x.ctx, e, "missing or non-positive <depth>");
-    if (!has_h || !(p.waveheight > 0)) fail(x.ctx, e, "missing or non-positive <waveheight>");
-    if (!has_t || !(p.waveperiod > 0)) fail(x.ctx, e, "missing or non-positive <waveperiod>");
+    check_piston_common(x, e, p, seen, "", "");
     if (p.waveorder != 1 && p.waveorder != 2)
         fail(x.ctx, child(e, "waveorder"), "waveorder must be 1 or 2 (got " + std::to_string(p.waveorder) + ")");
-    if (p.duration < 0) fail(x.ctx, child(e, "duration"), "duration must not be negative (0: to the end)");
     if (p.ramp < 0) fail(x.ctx, child(e, "ramp"), "ramp must not be negative (periods)");
-    if (p.pistondir.norm() == 0) fail(x.ctx, child(e, "pistondir"), "pistondir is zero");
-    p.pistondir.normalize();
     m.regular_pistons.push_back(p);
 }
 
@@ -99,28 +128,19 @@ void read_piston_regular(CaseXml& x, const Elem* e, CaseModel& m) {
 // gainstroke 1, peakcoef 3.3, waves 50, serieini 0 without autofit, ramptime 0).
 void read_piston_spectrum(CaseXml& x, const Elem* e, CaseModel& m) {
     PistonSpectrum p;
-    bool has_mk = false, has_depth = false, has_h = false, has_t = false;
+    PistonSeen seen;
     for_children(x.ctx, e, {"mkbound", "start", "duration", "depth", "pistondir", "spectrum", "discretization",
                             "waveorder", "waveheight", "waveperiod", "gainstroke", "peakcoef", "waves", "randomseed",
                             "serieini", "ramptime", "saveserie", "saveseriewaves", "calcserielength", "savemotion"},
                  [&](const Elem* k) {
+        if (read_piston_common(x, k, p, seen)) return;
         const std::string n = k->Name();
-        auto word = [&] {
-            std::string v = attr_str(k, "value");
-            for (char& c : v) c = char(std::tolower(static_cast<unsigned char>(c)));
-            return v;
-        };
-        if (n == "mkbound") { p.mkbound = attr_int(x.ctx, k, "value", 0); has_mk = true; }
-        else if (n == "start") p.start = value_of(x.ctx, k);
-        else if (n == "duration") p.duration = value_of(x.ctx, k);
-        else if (n == "depth") { p.depth = value_of(x.ctx, k); has_depth = true; }
-        else if (n == "pistondir") p.pistondir = attr_vec3(x.ctx, k, Vec3(1, 0, 0));
-        else if (n == "spectrum") {
-            p.spectrum = word();
+        if (n == "spectrum") {
+            p.spectrum = lowered(k, "value");
             if (p.spectrum != "jonswap" && p.spectrum != "pierson-moskowitz")
                 fail(x.ctx, k, "unknown spectrum \"" + p.spectrum + "\" (expected jonswap or pierson-moskowitz)");
         } else if (n == "discretization") {
-            p.discretization = word();
+            p.discretization = lowered(k, "value");
             if (p.discretization != "regular" && p.discretization != "random" && p.discretization != "stretched" &&
                 p.discretization != "cosstretched")
                 fail(x.ctx, k, "unknown discretization \"" + p.discretization + "\" (expected regular, random, stretched or cosstretched)");
@@ -128,10 +148,7 @@ void read_piston_spectrum(CaseXml& x, const Elem* e, CaseModel& m) {
             const int order = attr_int(x.ctx, k, "value", 1);
             if (order != 1)
                 fail(x.ctx, k, "waveorder " + std::to_string(order) + " is not supported for piston_spectrum (expected 1: Surge makes irregular waves at first order)");
-        } else if (n == "waveheight") { p.waveheight = value_of(x.ctx, k); has_h = true; }
-        else if (n == "waveperiod") { p.waveperiod = value_of(x.ctx, k); has_t = true; }
-        else if (n == "gainstroke") p.gainstroke = value_of(x.ctx, k);
-        else if (n == "peakcoef") p.peakcoef = value_of(x.ctx, k);
+        } else if (n == "peakcoef") p.peakcoef = value_of(x.ctx, k);
         else if (n == "waves") p.waves = attr_int(x.ctx, k, "value", 50);
         else if (n == "randomseed") p.randomseed = attr_int(x.ctx, k, "value", 0);
         else if (n == "serieini") {
@@ -139,23 +156,36 @@ void read_piston_spectrum(CaseXml& x, const Elem* e, CaseModel& m) {
             p.serieini_autofit = attr_bool(x.ctx, k, "autofit", false);
         } else if (n == "ramptime") p.ramptime = value_of(x.ctx, k);
     });
-    if (!has_mk) fail(x.ctx, e, "missing <mkbound>");
-    if (!has_depth || !(p.depth > 0)) fail(x.ctx, e, "missing or non-positive <depth>");
-    if (!has_h || !(p.waveheight > 0)) fail(x.ctx, e, "missing or non-positive <waveheight> (the significant height Hs)");
-    if (!has_t || !(p.waveperiod > 0)) fail(x.ctx, e, "missing or non-positive <waveperiod> (the peak period Tp)");
+    check_piston_common(x, e, p, seen, " (the significant height Hs)", " (the peak period Tp)");
     if (p.waves < 1) fail(x.ctx, child(e, "waves"), "waves (the number of components) must be at least 1");
     if (p.randomseed < 0) fail(x.ctx, child(e, "randomseed"), "randomseed must not be negative");
     if (p.peakcoef < 1) fail(x.ctx, child(e, "peakcoef"), "peakcoef (JONSWAP's gamma) must be at least 1");
-    if (p.duration < 0) fail(x.ctx, child(e, "duration"), "duration must not be negative (0: to the end)");
     if (p.ramptime < 0) fail(x.ctx, child(e, "ramptime"), "ramptime must not be negative (s)");
     if (p.serieini < 0) fail(x.ctx, child(e, "serieini"), "serieini must not be negative (s)");
-    if (p.pistondir.norm() == 0) fail(x.ctx, child(e, "pistondir"), "pistondir is zero");
-    p.pistondir.normalize();
     if (p.discretization == "stretched" || p.discretization == "cosstretched")
         x.notes.push_back("piston_spectrum mkbound " + std::to_string(p.mkbound) + ": discretization " + p.discretization +
                           " is drawn as random (one frequency at a random place in each of " + std::to_string(p.waves) +
                           " equal bands over [fp/2, 3 fp]; docs/waves.md)");
     m.spectrum_pistons.push_back(p);
+}
+
+// The settings every absorber shares (overlimit, redumax, factorxyz); false when `k` is none
+// of them.
+template <class Zone>
+bool read_damping_common(CaseXml& x, const Elem* k, Zone& z) {
+    const std::string n = k->Name();
+    if (n == "overlimit") {
+        z.overlimit = value_of(x.ctx, k);
+        if (z.overlimit < 0) fail(x.ctx, k, "overlimit must not be negative");
+    } else if (n == "redumax") {
+        z.redumax = value_of(x.ctx, k);
+        if (z.redumax < 0) fail(x.ctx, k, "redumax must not be negative");
+    } else if (n == "factorxyz") {
+        z.factorxyz = attr_vec3(x.ctx, k, Vec3(1, 1, 1));
+    } else {
+        return false;
+    }
+    return true;
 }
 
 void read_dampingzone(CaseXml& x, const Elem* e, CaseModel& m) {
@@ -165,11 +195,8 @@ void read_dampingzone(CaseXml& x, const Elem* e, CaseModel& m) {
     if ((z.limitmax - z.limitmin).norm() == 0)
         fail(x.ctx, child(e, "limitmax"), "limitmax is the same point as limitmin (expected the end of the zone)");
     for_children(x.ctx, e, {"limitmin", "limitmax", "overlimit", "redumax", "factorxyz", "domain"}, [&](const Elem* k) {
-        const std::string n = k->Name();
-        if (n == "overlimit") z.overlimit = value_of(x.ctx, k);
-        else if (n == "redumax") z.redumax = value_of(x.ctx, k);
-        else if (n == "factorxyz") z.factorxyz = attr_vec3(x.ctx, k, Vec3(1, 1, 1));
-        else if (n == "domain") {
+        if (read_damping_common(x, k, z)) return;
+        if (std::string(k->Name()) == "domain") {
             z.has_domain = true;
             z.domain_zmin = req_double(x.ctx, k, "zmin");
             z.domain_zmax = req_double(x.ctx, k, "zmax");
@@ -183,29 +210,14 @@ void read_dampingzone(CaseXml& x, const Elem* e, CaseModel& m) {
             if (z.domain_xy.size() < 6) fail(x.ctx, k, "the domain needs at least 3 points (a polygon in x-y)");
         }
     });
-    if (z.overlimit < 0) fail(x.ctx, child(e, "overlimit"), "overlimit must not be negative");
-    if (z.redumax < 0) fail(x.ctx, child(e, "redumax"), "redumax must not be negative");
     m.damping.push_back(z);
-}
-
-// The settings every absorber shares; false when `k` is none of them.
-template <class Zone>
-bool read_damping_common(CaseXml& x, const Elem* k, Zone& z) {
-    const std::string n = k->Name();
-    if (n == "overlimit") z.overlimit = value_of(x.ctx, k);
-    else if (n == "redumax") z.redumax = value_of(x.ctx, k);
-    else if (n == "factorxyz") z.factorxyz = attr_vec3(x.ctx, k, Vec3(1, 1, 1));
-    else return false;
-    if (z.overlimit < 0) fail(x.ctx, k, "overlimit must not be negative");
-    if (z.redumax < 0) fail(x.ctx, k, "redumax must not be negative");
-    return true;
 }
 
 // <directions value="all,-top,..."> as DualSPHysics reads it: words separated by commas or
 // spaces, each adding a side or, after '-', taking it away; empty or absent: all six.
 void read_box_directions(CaseXml& x, const Elem* k, DampingBox& b) {
-    std::string v = attr_str(k, "value");
-    for (char& c : v) c = (c == ',' || c == '\t') ? ' ' : char(std::tolower(static_cast<unsigned char>(c)));
+    std::string v = lowered(k, "value");
+    for (char& c : v) c = (c == ',' || c == '\t') ? ' ' : c;
     if (v.find_first_not_of(' ') == std::string::npos) return;
     bool* side[6] = {&b.left, &b.right, &b.front, &b.back, &b.bottom, &b.top};
     const char* names[6] = {"left", "right", "front", "back", "bottom", "top"};

@@ -25,8 +25,8 @@ IrregularPaddle::IrregularPaddle(std::vector<WaveComponent> sea, const Irregular
     }
     t0_ = p.serieini;
     if (p.autofit) {
-        // The first sign change of X after serieini, within the longest component's period,
-        // located by bisection to 1e-12 s.
+        // The first sign change of X after serieini, searched over two of the longest
+        // component's periods in steps of 1/200 of one, then located by bisection to 1e-12 s.
         double fmin = sea_[0].frequency;
         for (const WaveComponent& w : sea_) fmin = std::min(fmin, w.frequency);
         const double step = 0.01 / (2 * fmin), end = p.serieini + 2 / fmin;

@@ -18,9 +18,7 @@ void check(const SeaState& sea) {
 
 // [0, 1) from one draw; the same sequence on every platform.
 double unit(std::mt19937& gen) { return static_cast<double>(gen()) / 4294967296.0; }
-}  // namespace
 
-namespace {
 double pierson_moskowitz(double hs, double fp, double f) {
     return 5.0 / 16.0 * hs * hs * std::pow(fp, 4) * std::pow(f, -5) * std::exp(-1.25 * std::pow(fp / f, 4));
 }
