@@ -52,6 +52,9 @@ NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(PistonRegular, mkbound, start, d
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(PistonSpectrum, mkbound, start, duration, depth, pistondir,
                                                 spectrum, discretization, waveheight, waveperiod, gainstroke,
                                                 peakcoef, waves, randomseed, serieini, serieini_autofit, ramptime)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(FlapHinge, axis0, axis1, variabledraft)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(FlapRegular, wave, hinge)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(FlapSpectrum, wave, hinge)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(DampingZone, limitmin, limitmax, overlimit, redumax,
                                                 factorxyz, has_domain, domain_xy, domain_zmin,
                                                 domain_zmax)
@@ -94,6 +97,8 @@ nlohmann::json config_to_json(const CaseModel& m) {
     j["pistons"] = m.pistons;
     j["regular_pistons"] = m.regular_pistons;
     j["spectrum_pistons"] = m.spectrum_pistons;
+    j["regular_flaps"] = m.regular_flaps;
+    j["spectrum_flaps"] = m.spectrum_flaps;
     j["damping"] = m.damping;
     j["damping_boxes"] = m.damping_boxes;
     j["damping_cylinders"] = m.damping_cylinders;
@@ -122,6 +127,8 @@ void config_from_json(const nlohmann::json& j, CaseModel& m) {
     m.pistons = j.at("pistons").get<std::vector<PistonSolitary>>();
     m.regular_pistons = j.value("regular_pistons", std::vector<PistonRegular>{});
     m.spectrum_pistons = j.value("spectrum_pistons", std::vector<PistonSpectrum>{});
+    m.regular_flaps = j.value("regular_flaps", std::vector<FlapRegular>{});
+    m.spectrum_flaps = j.value("spectrum_flaps", std::vector<FlapSpectrum>{});
     m.damping = j.value("damping", std::vector<DampingZone>{});
     m.damping_boxes = j.value("damping_boxes", std::vector<DampingBox>{});
     m.damping_cylinders = j.value("damping_cylinders", std::vector<DampingCylinder>{});

@@ -42,6 +42,8 @@ std::vector<int> CaseModel::wavemaker_mkbounds() const {
     for (const auto& p : pistons) out.push_back(p.mkbound);
     for (const auto& p : regular_pistons) out.push_back(p.mkbound);
     for (const auto& p : spectrum_pistons) out.push_back(p.mkbound);
+    for (const auto& p : regular_flaps) out.push_back(p.wave.mkbound);
+    for (const auto& p : spectrum_flaps) out.push_back(p.wave.mkbound);
     return out;
 }
 

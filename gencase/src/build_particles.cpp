@@ -371,7 +371,7 @@ void build_particles(CaseXml& x, CaseModel& m, const Lattice& lat, const Geometr
     st.particles_min = lo;
     st.particles_max = hi;
     set_density(m, lat, groups);
-    if (!x.initials.empty()) apply_initials(x, m, x.initials, true);   // densityuniform
+    if (!x.initials.empty()) apply_initials(x, m, x.initials, true);   // density initials
     set_domain(x, m, lo, hi);   // before the normals: a periodic period is the domain's extent
     compute_normals(m, groups, geo, st);
     resolve_floatings(x, m, groups, geo);

@@ -31,7 +31,7 @@ struct Material {
 
 // One operation of casedef/initials (initials.hpp).
 struct InitialOp {
-    enum class Kind { Velocity, MoveRandom, Move, Density } kind = Kind::Velocity;
+    enum class Kind { Velocity, MoveRandom, Move, Density, DensityGradient, DensityDepth } kind = Kind::Velocity;
     const xml::Elem* elem = nullptr;
     bool fluid = true;                 // mkfluid (true) or mkbound (false)
     std::vector<int> mks;              // empty: every particle of that kind
@@ -45,6 +45,14 @@ struct InitialOp {
     Vec3 d{0, 0, 0};
     Vec3 shift{0, 0, 0};               // Move: the displacement, m
     double rho = 0;                    // Density (densityuniform): kg/m^3
+    // DensityGradient: rho linear along pos1 -> pos2, rho1 at pos1 and rho2 at pos2.
+    Vec3 pos1{0, 0, 0}, pos2{0, 0, 0};
+    double rho1 = 0, rho2 = 0;
+    // DensityDepth: hydrostatic below posswl (has_swl false: the highest selected particle)
+    // for the gravity, rhop0, gamma and b given (has_* false: the case's constants).
+    bool has_swl = false, has_gravity = false, has_rhop0 = false, has_gamma = false, has_b = false;
+    Vec3 posswl{0, 0, 0}, gravity{0, 0, 0};
+    double rhop0 = 0, gamma = 0, b_eos = 0;
     std::size_t applied = 0;           // particles changed (for the note)
 };
 

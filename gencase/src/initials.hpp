@@ -7,8 +7,15 @@
 //                                               both extrapolated (DualSPHysics JDsInitialize)
 //   <moverandom mkfluid|mkbound randomseed dpxyz|dpx,dpy,dpz/>  random displacements
 //   <move mkfluid x y z/>                      every selected particle moved by (x, y, z)
-//   <densityuniform mkfluid rhop/>              the density set to rhop (after the
-//                                               hydrostatic initial densities)
+//   <densityuniform mkfluid rhop/>              the density set to rhop
+//   <densitygradient mkfluid><pos1 rhop/><pos2 rhop/>  the density linear along pos1 ->
+//                                               pos2 (extrapolated beyond them)
+//   <densitydepth mkfluid>[<posswl/>] [<gravity/>] [<rhop0/>] [<gamma/>] [<b/>]
+//                                               hydrostatic (Tait) density below the still
+//                                               water at posswl (absent: the highest
+//                                               selected particle), the case's constants
+//                                               where not given
+// The three density ones apply after the hydrostatic initial densities (rhopgradient).
 // Each may carry <onlypos><posmin/><posmax/></onlypos> and active="false".
 #pragma once
 
@@ -20,8 +27,8 @@ namespace surge::gencase {
 void read_initials(CaseXml& x, const xml::Elem* e, std::vector<InitialOp>& ops);
 
 // Applies the operations to m.particles and adds one note each: those on positions and
-// velocities (densities false), before the densities are set; the densityuniform ones
-// (densities true), after.
+// velocities (densities false), before the densities are set; the density ones (densities
+// true), after.
 void apply_initials(CaseXml& x, CaseModel& m, std::vector<InitialOp>& ops, bool densities);
 
 }  // namespace surge::gencase

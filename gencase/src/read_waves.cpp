@@ -1,4 +1,5 @@
-// execution/special/wavepaddles (piston_solitary, piston, piston_spectrum) and execution/special/damping
+// execution/special/wavepaddles (piston_solitary, piston, piston_spectrum, flap, flap_spectrum) and
+// execution/special/damping
 // (dampingzone, dampingbox, dampingcylinder), with DualSPHysics' `active` switches on the
 // sections and their children.
 #include "case_reader.hpp"
@@ -103,13 +104,48 @@ void check_piston_common(CaseXml& x, const Elem* e, Piston& p, const PistonSeen&
     p.pistondir.normalize();
 }
 
-// <piston>: regular waves (DualSPHysics' JWavePaddles defaults: start 0, duration 0 = to
-// the end, waveorder 1, gainstroke 1, phase 0, ramp 0).
-void read_piston_regular(CaseXml& x, const Elem* e, CaseModel& m) {
+// A flap's children that a piston lacks (flapaxis0, flapaxis1, variabledraft); false when
+// `k` is none of them.
+bool read_flap_hinge(CaseXml& x, const Elem* k, FlapHinge& h, int& axes) {
+    const std::string n = k->Name();
+    if (n == "flapaxis0") { h.axis0 = req_vec3(x.ctx, k); ++axes; }
+    else if (n == "flapaxis1") { h.axis1 = req_vec3(x.ctx, k); ++axes; }
+    else if (n == "variabledraft") h.variabledraft = value_of(x.ctx, k);
+    else return false;
+    return true;
+}
+
+// Both hinge points given, apart, below the still water (variabledraft < depth) and, in 2-D,
+// the axis along y (a turn about any other axis would leave the plane).
+void check_flap_hinge(CaseXml& x, const Elem* e, const FlapHinge& h, int axes, double depth, int dim) {
+    if (axes < 2) fail(x.ctx, e, "missing <flapaxis0> or <flapaxis1> (two points of the hinge axis)");
+    const Vec3 a = h.axis1 - h.axis0;
+    if (a.norm() == 0) fail(x.ctx, child(e, "flapaxis1"), "flapaxis1 is the same point as flapaxis0 (expected a second point of the hinge axis)");
+    if (dim == 2 && (a.x() != 0 || a.z() != 0))
+        fail(x.ctx, child(e, "flapaxis1"), "a 2-D flap turns about an axis along y (expected flapaxis1 - flapaxis0 = (0, y, 0))");
+    if (!(h.variabledraft < depth))
+        fail(x.ctx, child(e, "variabledraft"), "variabledraft (the hinge's height above the bed) must be below the depth");
+}
+
+const std::vector<std::string> kFlapChildren = {"flapaxis0", "flapaxis1", "variabledraft"};
+
+std::vector<std::string> joined(std::vector<std::string> a, const std::vector<std::string>& b) {
+    a.insert(a.end(), b.begin(), b.end());
+    return a;
+}
+
+// <piston> and <flap>: regular waves (DualSPHysics' JWavePaddles defaults: start 0, duration
+// 0 = to the end, waveorder 1, gainstroke 1, phase 0, ramp 0; variabledraft 0). `hinge`
+// null: a piston (pistondir, waveorder); else a flap (its hinge; first order only).
+PistonRegular read_regular_paddle(CaseXml& x, const Elem* e, FlapHinge* hinge, int dim) {
     PistonRegular p;
     PistonSeen seen;
-    for_children(x.ctx, e, {"mkbound", "start", "duration", "depth", "pistondir", "waveorder", "waveheight",
-                            "waveperiod", "gainstroke", "phase", "ramp", "savemotion"}, [&](const Elem* k) {
+    int axes = 0;
+    const std::vector<std::string> common = {"mkbound", "start", "duration", "depth", "waveheight", "waveperiod",
+                                             "gainstroke", "phase", "ramp", "savemotion"};
+    for_children(x.ctx, e, joined(common, hinge ? kFlapChildren : std::vector<std::string>{"pistondir", "waveorder"}),
+                 [&](const Elem* k) {
+        if (hinge && read_flap_hinge(x, k, *hinge, axes)) return;
         if (read_piston_common(x, k, p, seen)) return;
         const std::string n = k->Name();
         if (n == "waveorder") p.waveorder = attr_int(x.ctx, k, "value", 1);
@@ -117,22 +153,29 @@ void read_piston_regular(CaseXml& x, const Elem* e, CaseModel& m) {
         else if (n == "ramp") p.ramp = value_of(x.ctx, k);
     });
     check_piston_common(x, e, p, seen, "", "");
+    if (hinge) check_flap_hinge(x, e, *hinge, axes, p.depth, dim);
     if (p.waveorder != 1 && p.waveorder != 2)
         fail(x.ctx, child(e, "waveorder"), "waveorder must be 1 or 2 (got " + std::to_string(p.waveorder) + ")");
     if (p.ramp < 0) fail(x.ctx, child(e, "ramp"), "ramp must not be negative (periods)");
-    m.regular_pistons.push_back(p);
+    return p;
 }
 
-// <piston_spectrum>: irregular waves (DualSPHysics' JWavePaddles defaults: start 0,
-// duration 0 = to the end, spectrum jonswap, discretization stretched, waveorder 1,
-// gainstroke 1, peakcoef 3.3, waves 50, serieini 0 without autofit, ramptime 0).
-void read_piston_spectrum(CaseXml& x, const Elem* e, CaseModel& m) {
+// <piston_spectrum> and <flap_spectrum>: irregular waves (DualSPHysics' JWavePaddles
+// defaults: start 0, duration 0 = to the end, spectrum jonswap, discretization stretched,
+// waveorder 1, gainstroke 1, peakcoef 3.3, waves 50, serieini 0 without autofit, ramptime 0;
+// variabledraft 0). `hinge` as for read_regular_paddle.
+PistonSpectrum read_spectrum_paddle(CaseXml& x, const Elem* e, FlapHinge* hinge, int dim) {
     PistonSpectrum p;
     PistonSeen seen;
-    for_children(x.ctx, e, {"mkbound", "start", "duration", "depth", "pistondir", "spectrum", "discretization",
-                            "waveorder", "waveheight", "waveperiod", "gainstroke", "peakcoef", "waves", "randomseed",
-                            "serieini", "ramptime", "saveserie", "saveseriewaves", "calcserielength", "savemotion"},
+    int axes = 0;
+    const std::string element = e->Name();
+    const std::vector<std::string> common = {"mkbound", "start", "duration", "depth", "spectrum", "discretization",
+                                             "waveheight", "waveperiod", "gainstroke", "peakcoef", "waves", "randomseed",
+                                             "serieini", "ramptime", "saveserie", "saveseriewaves", "calcserielength",
+                                             "savemotion"};
+    for_children(x.ctx, e, joined(common, hinge ? kFlapChildren : std::vector<std::string>{"pistondir", "waveorder"}),
                  [&](const Elem* k) {
+        if (hinge && read_flap_hinge(x, k, *hinge, axes)) return;
         if (read_piston_common(x, k, p, seen)) return;
         const std::string n = k->Name();
         if (n == "spectrum") {
@@ -157,16 +200,17 @@ void read_piston_spectrum(CaseXml& x, const Elem* e, CaseModel& m) {
         } else if (n == "ramptime") p.ramptime = value_of(x.ctx, k);
     });
     check_piston_common(x, e, p, seen, " (the significant height Hs)", " (the peak period Tp)");
+    if (hinge) check_flap_hinge(x, e, *hinge, axes, p.depth, dim);
     if (p.waves < 1) fail(x.ctx, child(e, "waves"), "waves (the number of components) must be at least 1");
     if (p.randomseed < 0) fail(x.ctx, child(e, "randomseed"), "randomseed must not be negative");
     if (p.peakcoef < 1) fail(x.ctx, child(e, "peakcoef"), "peakcoef (JONSWAP's gamma) must be at least 1");
     if (p.ramptime < 0) fail(x.ctx, child(e, "ramptime"), "ramptime must not be negative (s)");
     if (p.serieini < 0) fail(x.ctx, child(e, "serieini"), "serieini must not be negative (s)");
     if (p.discretization == "stretched" || p.discretization == "cosstretched")
-        x.notes.push_back("piston_spectrum mkbound " + std::to_string(p.mkbound) + ": discretization " + p.discretization +
+        x.notes.push_back(element + " mkbound " + std::to_string(p.mkbound) + ": discretization " + p.discretization +
                           " is drawn as random (one frequency at a random place in each of " + std::to_string(p.waves) +
                           " equal bands over [fp/2, 3 fp]; docs/waves.md)");
-    m.spectrum_pistons.push_back(p);
+    return p;
 }
 
 // The settings every absorber shares (overlimit, redumax, factorxyz); false when `k` is none
@@ -281,12 +325,20 @@ void read_dampingcylinder(CaseXml& x, const Elem* e, CaseModel& m) {
 
 void read_wavepaddles(CaseXml& x, const Elem* e, CaseModel& m) {
     if (!active(x, e)) return;
-    for_children(x.ctx, e, {"piston_solitary", "piston", "piston_spectrum"}, [&](const Elem* w) {
+    for_children(x.ctx, e, {"piston_solitary", "piston", "piston_spectrum", "flap", "flap_spectrum"}, [&](const Elem* w) {
         if (!active(x, w)) return;
         const std::string n = w->Name();
-        if (n == "piston") read_piston_regular(x, w, m);
-        else if (n == "piston_spectrum") read_piston_spectrum(x, w, m);
-        else read_piston_solitary(x, w, m);
+        if (n == "piston") m.regular_pistons.push_back(read_regular_paddle(x, w, nullptr, m.dim));
+        else if (n == "piston_spectrum") m.spectrum_pistons.push_back(read_spectrum_paddle(x, w, nullptr, m.dim));
+        else if (n == "flap") {
+            FlapRegular f;
+            f.wave = read_regular_paddle(x, w, &f.hinge, m.dim);
+            m.regular_flaps.push_back(f);
+        } else if (n == "flap_spectrum") {
+            FlapSpectrum f;
+            f.wave = read_spectrum_paddle(x, w, &f.hinge, m.dim);
+            m.spectrum_flaps.push_back(f);
+        } else read_piston_solitary(x, w, m);
     });
 }
 

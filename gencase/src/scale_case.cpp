@@ -187,6 +187,13 @@ std::vector<Rule> initials_rules() {
          {onlypos}},
         {"move", with({{"x", Dim::Length}, {"y", Dim::Length}, {"z", Dim::Length}}), {onlypos}},
         {"densityuniform", with({{"rhop", Dim::None}}), {onlypos}},
+        {"densitygradient", with({}),
+         {onlypos, {"pos1", {{"x", Dim::Length}, {"y", Dim::Length}, {"z", Dim::Length}, {"rhop", Dim::None}}, {}},
+          {"pos2", {{"x", Dim::Length}, {"y", Dim::Length}, {"z", Dim::Length}, {"rhop", Dim::None}}, {}}}},
+        // rhop0 g depth / b stays the same: depth and b (a pressure) both scale as S.
+        {"densitydepth", with({}),
+         {onlypos, vec("posswl", Dim::Length), vec("gravity", Dim::Accel), value("rhop0", Dim::None),
+          value("gamma", Dim::None), value("b", Dim::Pressure)}},
     };
 }
 
@@ -231,6 +238,30 @@ std::vector<Rule> casedef_rules() {
 }
 
 std::vector<Rule> execution_rules() {
+    // Wave paddles: what piston and flap (regular) and piston_spectrum and flap_spectrum
+    // (irregular) share, then the piston's direction or the flap's hinge.
+    const std::vector<Rule> regular_paddle = {
+        value("mkbound", Dim::None), value("start", Dim::Time), value("duration", Dim::Time),
+        value("depth", Dim::Length), value("waveheight", Dim::Length), value("waveperiod", Dim::Time),
+        value("gainstroke", Dim::None), value("phase", Dim::None), value("ramp", Dim::None),
+        {"savemotion", {{"periods", Dim::None}, {"periodsteps", Dim::None}, {"xpos", Dim::Length}, {"zpos", Dim::Length}}, {}}};
+    const std::vector<Rule> spectrum_paddle = {
+        value("mkbound", Dim::None), value("start", Dim::Time), value("duration", Dim::Time),
+        value("depth", Dim::Length), value("spectrum", Dim::Text), value("discretization", Dim::Text),
+        value("waveheight", Dim::Length), value("waveperiod", Dim::Time), value("gainstroke", Dim::None),
+        value("peakcoef", Dim::None), value("waves", Dim::None), value("randomseed", Dim::None),
+        {"serieini", {{"value", Dim::Time}, {"autofit", Dim::Text}}, {}}, value("ramptime", Dim::Time),
+        {"saveserie", {{"timemin", Dim::Time}, {"timemax", Dim::Time}, {"timedt", Dim::Time}, {"xpos", Dim::Length}}, {}},
+        {"saveseriewaves", {{"timemin", Dim::Time}, {"timemax", Dim::Time}, {"xpos", Dim::Length}}, {}},
+        {"calcserielength", {{"timemax", Dim::Time}}, {}},
+        {"savemotion", {{"time", Dim::Time}, {"timedt", Dim::Time}, {"xpos", Dim::Length}, {"zpos", Dim::Length}}, {}}};
+    const std::vector<Rule> piston_only = {vec("pistondir", Dim::None), value("waveorder", Dim::None)};
+    const std::vector<Rule> hinge = {value("variabledraft", Dim::Length), vec("flapaxis0", Dim::Length),
+                                     vec("flapaxis1", Dim::Length)};
+    auto with = [](std::vector<Rule> a, const std::vector<Rule>& b) {
+        a.insert(a.end(), b.begin(), b.end());
+        return a;
+    };
     const std::vector<Attr> body = {{"id", Dim::Text}, {"mkbound", Dim::None}, {"modelfile", Dim::Path},
                                     {"modelnormal", Dim::Text}};
     const std::vector<Attr> domain = {{"x", Dim::Domain}, {"y", Dim::Domain}, {"z", Dim::Domain}};
@@ -247,26 +278,10 @@ std::vector<Rule> execution_rules() {
               {"savemotion", {{"time", Dim::Time}, {"timedt", Dim::Time}, {"xpos", Dim::Length},
                               {"ypos", Dim::Length}, {"zpos", Dim::Length}}, {}},
               value("startcoef*", Dim::None), value("waveheight*", Dim::Length), value("durationcoef*", Dim::None)}},
-            {"piston_spectrum",
-             {{"active", Dim::Text}},
-             {value("mkbound", Dim::None), value("start", Dim::Time), value("duration", Dim::Time),
-              value("depth", Dim::Length), vec("pistondir", Dim::None), value("spectrum", Dim::Text),
-              value("discretization", Dim::Text), value("waveorder", Dim::None), value("waveheight", Dim::Length),
-              value("waveperiod", Dim::Time), value("gainstroke", Dim::None), value("peakcoef", Dim::None),
-              value("waves", Dim::None), value("randomseed", Dim::None),
-              {"serieini", {{"value", Dim::Time}, {"autofit", Dim::Text}}, {}}, value("ramptime", Dim::Time),
-              {"saveserie", {{"timemin", Dim::Time}, {"timemax", Dim::Time}, {"timedt", Dim::Time}, {"xpos", Dim::Length}}, {}},
-              {"saveseriewaves", {{"timemin", Dim::Time}, {"timemax", Dim::Time}, {"xpos", Dim::Length}}, {}},
-              {"calcserielength", {{"timemax", Dim::Time}}, {}},
-              {"savemotion", {{"time", Dim::Time}, {"timedt", Dim::Time}, {"xpos", Dim::Length}, {"zpos", Dim::Length}}, {}}}},
-            {"piston",
-             {{"active", Dim::Text}},
-             {value("mkbound", Dim::None), value("start", Dim::Time), value("duration", Dim::Time),
-              value("depth", Dim::Length), vec("pistondir", Dim::None), value("waveorder", Dim::None),
-              value("waveheight", Dim::Length), value("waveperiod", Dim::Time), value("gainstroke", Dim::None),
-              value("phase", Dim::None), value("ramp", Dim::None),
-              {"savemotion", {{"periods", Dim::None}, {"periodsteps", Dim::None}, {"xpos", Dim::Length},
-                              {"zpos", Dim::Length}}, {}}}}}},
+            {"piston_spectrum", {{"active", Dim::Text}}, with(spectrum_paddle, piston_only)},
+            {"piston", {{"active", Dim::Text}}, with(regular_paddle, piston_only)},
+            {"flap", {{"active", Dim::Text}}, with(regular_paddle, hinge)},
+            {"flap_spectrum", {{"active", Dim::Text}}, with(spectrum_paddle, hinge)}}},
           {"damping",
            {{"active", Dim::Text}},
            // redumax is a rate (1/s): dt redumax is what must stay the same.

@@ -145,15 +145,20 @@ bool switched_off(const Elem* e) {
 
 void for_children(const Ctx& c, const Elem* e, std::initializer_list<const char*> known,
                   const std::function<void(const Elem*)>& f) {
+    for_children(c, e, std::vector<std::string>(known.begin(), known.end()), f);
+}
+
+void for_children(const Ctx& c, const Elem* e, const std::vector<std::string>& known,
+                  const std::function<void(const Elem*)>& f) {
     for (const Elem* k = e->FirstChildElement(); k; k = k->NextSiblingElement()) {
         if (ignored(k)) continue;
         std::string why;
         if (const Rule* r = rule(path_of(k)); r && r->use == Use::Refused) why = r->note;
         bool ok = known.size() == 0;
-        for (const char* n : known) ok = ok || !std::strcmp(n, k->Name());
+        for (const std::string& n : known) ok = ok || n == k->Name();
         if (why.empty() && !ok) {
             std::string list;
-            for (const char* n : known) list += (list.empty() ? "" : ", ") + std::string(n);
+            for (const std::string& n : known) list += (list.empty() ? "" : ", ") + n;
             why = std::string("unknown element inside <") + shown(e->Name(), 40) + "> (expected one of: " + list + ")";
         }
         if (!why.empty() && switched_off(k)) continue;

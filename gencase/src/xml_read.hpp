@@ -90,6 +90,9 @@ void at_most_once(const Ctx& c, const Elem* e, std::initializer_list<const char*
 // table's reason. An empty known list accepts everything else.
 void for_children(const Ctx& c, const Elem* e, std::initializer_list<const char*> known,
                   const std::function<void(const Elem*)>& f);
+// The same with the known names built at run time (elements that share most children).
+void for_children(const Ctx& c, const Elem* e, const std::vector<std::string>& known,
+                  const std::function<void(const Elem*)>& f);
 
 // Whitespace-trimmed text of an element ("bottom | left" -> "bottom | left").
 std::string text_of(const Elem* e);

@@ -26,7 +26,7 @@ std::vector<Rule> make_rules() {
     };
     const char* normals_instead =
         "not applied: Surge computes every boundary particle's normal from the drawn solids (docs/normals.md)";
-    return {
+    std::vector<Rule> rules = {
         // casedef/mkconfig
         {"casedef/mkconfig/mkorientbound", Use::Ignored, "orientation of GenCase's output axes: no effect on the particles"},
         {"casedef/mkconfig/mkorientfluid", Use::Ignored, "orientation of GenCase's output axes: no effect on the particles"},
@@ -55,12 +55,11 @@ std::vector<Rule> make_rules() {
         {"casedef/properties/property@PoissonRatio", Use::Ignored,
          "read and noted, not used: Surge's contacts (ODE) are rigid, as Chrono's default NSC contacts"},
         // initials: what Surge does not apply
-        {"casedef/initials/velwave", Use::Refused, "not supported: Surge applies <velocity>, <moverandom>, <move> (fluid) and <densityuniform>"},
-        {"casedef/initials/velmesh", Use::Refused, "not supported: Surge applies <velocity>, <moverandom>, <move> (fluid) and <densityuniform>"},
-        {"casedef/initials/densitygradient", Use::Refused, "not supported: Surge applies <velocity>, <moverandom>, <move> (fluid) and <densityuniform>"},
-        {"casedef/initials/densitydepth", Use::Refused, "not supported: Surge applies <velocity>, <moverandom>, <move> (fluid) and <densityuniform>"},
-        {"casedef/initials/densitymesh", Use::Refused, "not supported: Surge applies <velocity>, <moverandom>, <move> (fluid) and <densityuniform>"},
-        {"casedef/initials/rotateaxis", Use::Refused, "not supported: Surge applies <velocity>, <moverandom>, <move> (fluid) and <densityuniform>"},
+        {"casedef/initials/velwave", Use::Refused, "not supported: Surge applies <velocity>, <moverandom>, <move> (fluid), <densityuniform>, <densitygradient> and <densitydepth>"},
+        {"casedef/initials/velmesh", Use::Refused, "not supported: Surge applies <velocity>, <moverandom>, <move> (fluid), <densityuniform>, <densitygradient> and <densitydepth>"},
+        {"casedef/initials/densitygradient", Use::Differs, "linear along pos1 -> pos2 and extrapolated beyond them (Surge's reading: DualSPHysics does not document the outside)"},
+        {"casedef/initials/densitymesh", Use::Refused, "not supported: Surge applies <velocity>, <moverandom>, <move> (fluid), <densityuniform>, <densitygradient> and <densitydepth>"},
+        {"casedef/initials/rotateaxis", Use::Refused, "not supported: Surge applies <velocity>, <moverandom>, <move> (fluid), <densityuniform>, <densitygradient> and <densitydepth>"},
         // motion: the Euler-angle file motions are not read yet
         {"casedef/motion/objreal/mvrotadvfile", Use::Refused,
          "not supported: Euler-angle rotations from a file; Surge reads mvrotfile (angle about one axis) and mvrectfile"},
@@ -86,23 +85,10 @@ std::vector<Rule> make_rules() {
         {"execution/special/chrono/collision/contactmethod", Use::Differs,
          "0 (NSC) is Surge's rigid ODE contacts; 1 (SMC) also runs as rigid contacts, with a note"},
         {"execution/special/wavepaddles/piston_solitary/savemotion", Use::Ignored, "DualSPHysics' motion output; no effect in Surge"},
-        {"execution/special/wavepaddles/piston/savemotion", Use::Ignored, "DualSPHysics' motion output; no effect in Surge"},
-        {"execution/special/wavepaddles/piston/ramp", Use::Differs, "a linear gain over the first ramp periods (Surge's reading of DualSPHysics' ramp, docs/waves.md)"},
         {"execution/special/wavepaddles/piston/usefiledata", Use::Refused, "not supported: Surge generates the paddle motion from the wave theory (waveorder 1 or 2)"},
         {"execution/special/wavepaddles/piston/awas_zsurf", Use::Refused, "not supported: Surge has no active wave absorption (AWAS); use a <damping> zone"},
-        {"execution/special/wavepaddles/flap", Use::Refused, "not supported: Surge's wavemakers are piston (regular waves), piston_spectrum (irregular) and piston_solitary"},
-        {"execution/special/wavepaddles/flap_spectrum", Use::Refused, "not supported: Surge's wavemakers are piston (regular waves), piston_spectrum (irregular) and piston_solitary"},
-        {"execution/special/wavepaddles/piston_spectrum/discretization", Use::Differs,
-         "regular (band centres) and random as named; stretched and cosstretched, DualSPHysics' own grids, are drawn as "
-         "random: one frequency at a random place in each of N equal bands over [fp/2, 3 fp] (docs/waves.md)"},
-        {"execution/special/wavepaddles/piston_spectrum/serieini@autofit", Use::Differs,
-         "true: the series starts at the paddle's first zero at or after serieini, so the piston starts at rest position"},
-        {"execution/special/wavepaddles/piston_spectrum/saveserie", Use::Ignored, "DualSPHysics' series output; no effect in Surge"},
-        {"execution/special/wavepaddles/piston_spectrum/saveseriewaves", Use::Ignored, "DualSPHysics' series output; no effect in Surge"},
-        {"execution/special/wavepaddles/piston_spectrum/calcserielength", Use::Ignored, "DualSPHysics' series output; no effect in Surge"},
-        {"execution/special/wavepaddles/piston_spectrum/savemotion", Use::Ignored, "DualSPHysics' motion output; no effect in Surge"},
         {"execution/special/wavepaddles/piston_spectrum/awas_zsurf", Use::Refused, "not supported: Surge has no active wave absorption (AWAS); use a <damping> zone"},
-        {"execution/special/wavepaddles/piston_focused", Use::Refused, "not supported: Surge's wavemakers are piston (regular waves), piston_spectrum (irregular) and piston_solitary"},
+        {"execution/special/wavepaddles/piston_focused", Use::Refused, "not supported: Surge's wavemakers are piston and flap (regular waves), piston_spectrum and flap_spectrum (irregular) and piston_solitary"},
         {"execution/special/gauges/force/savevtkpart", Use::Ignored, "Surge writes no VTK of a gauge; out/gauges/NAME.csv holds the force"},
         {"execution/special/gauges/force/output", Use::Ignored, "Surge always writes out/gauges/NAME.csv"},
         {"execution/special/surge", Use::Used, "Surge-only settings (none yet)"},
@@ -126,6 +112,29 @@ std::vector<Rule> make_rules() {
         {"execution/parameters/parameter[MdbcThreshold]", Use::Ignored, "Surge's mDBC has no threshold setting"},
         {"execution/parameters/parameter[MdbcCorrector]", Use::Ignored, "Surge's mDBC has no corrector setting"},
     };
+    // What the piston and flap paddles share (regular: piston, flap; irregular:
+    // piston_spectrum, flap_spectrum).
+    const std::string paddles = "execution/special/wavepaddles/";
+    for (const char* e : {"piston", "flap"}) {
+        const std::string w = paddles + e + "/";
+        rules.push_back({p(w + "savemotion"), Use::Ignored, "DualSPHysics' motion output; no effect in Surge"});
+        rules.push_back({p(w + "ramp"), Use::Differs,
+                         "a linear gain over the first ramp periods (Surge's reading of DualSPHysics' ramp, docs/waves.md)"});
+    }
+    for (const char* e : {"piston_spectrum", "flap_spectrum"}) {
+        const std::string w = paddles + e + "/";
+        rules.push_back({p(w + "discretization"), Use::Differs,
+                         "regular (band centres) and random as named; stretched and cosstretched, DualSPHysics' own grids, "
+                         "are drawn as random: one frequency at a random place in each of N equal bands over [fp/2, 3 fp] "
+                         "(docs/waves.md)"});
+        rules.push_back({p(w + "serieini@autofit"), Use::Differs,
+                         "true: the series starts at the paddle's first zero at or after serieini, so the paddle starts "
+                         "from its rest position"});
+        for (const char* out : {"saveserie", "saveseriewaves", "calcserielength"})
+            rules.push_back({p(w + out), Use::Ignored, "DualSPHysics' series output; no effect in Surge"});
+        rules.push_back({p(w + "savemotion"), Use::Ignored, "DualSPHysics' motion output; no effect in Surge"});
+    }
+    return rules;
 }
 }  // namespace
 

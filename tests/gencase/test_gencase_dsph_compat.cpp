@@ -311,8 +311,9 @@ TEST(GencaseDsphCompat, InitialsVelocityProfilesAndMoveRandom) {
     EXPECT_EQ(again.particles.pos, p.pos);
 
     const std::string f = "CaseInitials_Def.xml";
-    EXPECT_NE(error_of(variant(f, {{"<moverandom mkfluid=\"1\"", "<densitydepth mkfluid=\"1\" /><moverandom mkfluid=\"1\""}}))
-                  .find("<densitydepth>: not supported: Surge applies <velocity>, <moverandom>, <move> (fluid) and <densityuniform>"), std::string::npos);
+    EXPECT_NE(error_of(variant(f, {{"<moverandom mkfluid=\"1\"", "<densitymesh mkfluid=\"1\" /><moverandom mkfluid=\"1\""}}))
+                  .find("<densitymesh>: not supported: Surge applies <velocity>, <moverandom>, <move> (fluid), <densityuniform>, "
+                        "<densitygradient> and <densitydepth>"), std::string::npos);
     EXPECT_NE(error_of(variant(f, {{"<posmin x=\"1.5\" />", "<posmin x=\"5\" />"}})).find("<velocity>: selects no particle"),
               std::string::npos);
     EXPECT_NE(error_of(variant(f, {{"v2=\"1\" z=\"0\" z2=\"0.4\"", "v2=\"1\" z=\"0.4\" z2=\"0.4\""}})).find("z and z2 must differ"),
@@ -439,7 +440,7 @@ TEST(GencaseDsphCompat, CheckListsEveryElementWithItsStatus) {
     expect("casedef/_floatings", 37, "ignored", "switched off");
     expect("casedef/geometry/commands/mainlist/drawbox@colour", 25, "ignored", "not read by Surge");
     expect("execution/parameters/parameter[SavePosDouble]", 50, "ignored", "output setting");
-    expect("casedef/initials/densitydepth", 41, "refused", "not supported: Surge applies <velocity>, <moverandom>, <move> (fluid) and <densityuniform>");
+    expect("casedef/initials/densitymesh", 41, "refused", "not supported: Surge applies <velocity>, <moverandom>, <move> (fluid), <densityuniform>");
     expect("casedef/geometry/commands/mainlist/drawellipsoid", 30, "refused", "unknown element inside <mainlist>");
     EXPECT_TRUE(check_line(o, "casedef/_floatings/floating").empty()) << "a switched-off element's content is not listed";
     // Every element of the file has a line: 50 elements less the contents of _floatings and of
@@ -456,7 +457,7 @@ TEST(GencaseDsphCompat, CheckListsEveryElementWithItsStatus) {
     surge::test::TempDir d;
     surge::test::write_file(d / "ok_Def.xml",
                             variant("CaseCheckClasses_Def.xml",
-                                    {{"<densitydepth mkfluid=\"0\" />", ""},
+                                    {{"<densitymesh mkfluid=\"0\" />", ""},
                                      {"<drawellipsoid radius=\"0.05\"><point x=\"0.5\" y=\"0\" z=\"0.5\" /></drawellipsoid>", ""}}));
     const auto ok = surge::test::run_surge("gencase --check '" + (d / "ok_Def.xml").string() + "'");
     EXPECT_EQ(ok.exit_code, 0) << ok.output;
@@ -722,6 +723,55 @@ TEST(GencaseDsphCompat, PistonSpectrumIsRead) {
     EXPECT_EQ(count_type(m, ParticleType::Moving), 4u * 25u);   // the piston: x 0.05-0.08, z 0.01-0.25 at dp 0.01
 }
 
+// CaseFlap_Def.xml: a regular-wave flap hinged below the bed, and the same paddle as an
+// irregular-wave flap (flap_spectrum, switched on in a variant); the runs are
+// tests/post/test_flap_waves_case.cpp. A flap takes no pistondir or waveorder, and its hinge
+// must be two points apart, below the still water, and along y in 2-D.
+TEST(GencaseDsphCompat, FlapAndFlapSpectrumAreRead) {
+    surge::test::TempDir d0, d1;
+    const std::string f = "CaseFlap_Def.xml";
+    const auto m = gen_text(d0, surge::test::read_file(case_file(f)));
+    ASSERT_EQ(m.regular_flaps.size(), 1u);
+    EXPECT_TRUE(m.spectrum_flaps.empty());
+    EXPECT_TRUE(m.regular_pistons.empty());
+    const auto& r = m.regular_flaps[0];
+    EXPECT_EQ(r.wave.mkbound, 10);
+    EXPECT_EQ(r.wave.start, 0.05);
+    EXPECT_EQ(r.wave.depth, 0.15);
+    EXPECT_EQ(r.wave.waveheight, 0.03);
+    EXPECT_EQ(r.wave.waveperiod, 0.8);
+    EXPECT_EQ(r.wave.phase, 0.5);
+    EXPECT_EQ(r.wave.ramp, 0.2);
+    EXPECT_EQ(r.hinge.variabledraft, -0.02);
+    EXPECT_EQ(r.hinge.axis0, surge::Vec3(0.085, 0, -0.02));
+    EXPECT_EQ(r.hinge.axis1, surge::Vec3(0.085, 1, -0.02));
+    EXPECT_EQ(m.wavemaker_mkbounds(), std::vector<int>{10});
+    EXPECT_EQ(count_type(m, ParticleType::Moving), 4u * 25u);   // the paddle: x 0.05-0.08, z 0.01-0.25 at dp 0.01
+
+    const auto s = gen_text(d1, variant(f, {{"<flap>", "<flap active=\"false\">"}, {"<flap_spectrum active=\"false\">", "<flap_spectrum>"}}));
+    ASSERT_EQ(s.spectrum_flaps.size(), 1u);
+    EXPECT_TRUE(s.regular_flaps.empty());
+    const auto& q = s.spectrum_flaps[0];
+    EXPECT_EQ(q.wave.spectrum, "jonswap");
+    EXPECT_EQ(q.wave.discretization, "regular");
+    EXPECT_EQ(q.wave.waves, 20);
+    EXPECT_EQ(q.wave.serieini, 1.5);
+    EXPECT_TRUE(q.wave.serieini_autofit);
+    EXPECT_EQ(q.hinge.variabledraft, -0.02);
+
+    EXPECT_NE(error_of(variant(f, {{"<flapaxis1 x=\"0.085\" y=\"1\" z=\"-0.02\" />\n                    <waveheight",
+                                    "<flapaxis1 x=\"0.085\" y=\"1\" z=\"0.5\" />\n                    <waveheight"}}))
+                  .find("a 2-D flap turns about an axis along y"), std::string::npos);
+    EXPECT_NE(error_of(variant(f, {{"<flapaxis1 x=\"0.085\" y=\"1\" z=\"-0.02\" />\n                    <waveheight", "<waveheight"}}))
+                  .find("missing <flapaxis0> or <flapaxis1>"), std::string::npos);
+    EXPECT_NE(error_of(variant(f, {{"<variabledraft value=\"-0.02\" />\n                    <flapaxis0", "<variabledraft value=\"0.15\" />\n                    <flapaxis0"}}))
+                  .find("variabledraft (the hinge's height above the bed) must be below the depth"), std::string::npos);
+    const std::string dir = error_of(variant(f, {{"<gainstroke value=\"1\" />", "<pistondir x=\"1\" y=\"0\" z=\"0\" />"}}));
+    EXPECT_NE(dir.find("_Def.xml:53: <pistondir>: unknown element inside <flap>"), std::string::npos) << dir;
+    EXPECT_NE(error_of(variant(f, {{"<gainstroke value=\"1\" />", "<waveorder value=\"2\" />"}}))
+                  .find("unknown element inside <flap>"), std::string::npos);
+}
+
 // <initials><move> (fluid) and <densityuniform>, each with <onlypos>, on CaseInitials_Def.xml:
 // against the case without them, exactly the selected particles move by the given vector,
 // or get the given density in place of the hydrostatic one; a boundary <move> is refused.
@@ -764,4 +814,74 @@ TEST(GencaseDsphCompat, InitialsMoveAndDensityUniform) {
     EXPECT_NE(error_of(variant("CaseInitials_Def.xml", {{"<moverandom mkfluid=\"1\"", "<move mkbound=\"0\" x=\"0.1\" /><moverandom mkfluid=\"1\""}}))
                   .find("move of boundary particles is not supported"),
               std::string::npos);
+}
+
+// <initials><densitygradient> and <densitydepth> on CaseInitials_Def.xml: mkfluid 0 gets
+// 1000 + 10 z kg/m^3 from the gradient through (0, 0, 0) at 1000 and (0, 0, 0.4) at 1004;
+// mkfluid 1 the Tait hydrostatic density below a still water at z = 0.5 for its own rhop0,
+// gamma, b and a tilted gravity g, written here as rhop0 (1 + rhop0 (r - r_swl).g / b)^(1/gamma)
+// (the reader's form is along g/|g|); then mkfluid 0 without posswl, whose still water is its
+// highest particle, with the case's constants. Densities are floats: 1e-4 kg/m^3 is 1.6 of
+// their last bits at 1000.
+TEST(GencaseDsphCompat, InitialsDensityGradientAndDepth) {
+    surge::test::TempDir d0, d1, d2;
+    const auto base = gen_text(d0, surge::test::read_file(case_file("CaseInitials_Def.xml")));
+    surge::gencase::GenStats st;
+    const auto m = gen_text(d1, variant("CaseInitials_Def.xml",
+                                        {{"<moverandom mkfluid=\"1\"",
+                                          "<densitygradient mkfluid=\"0\"><pos1 x=\"0\" y=\"0\" z=\"0\" rhop=\"1000\" />"
+                                          "<pos2 x=\"0\" y=\"0\" z=\"0.4\" rhop=\"1004\" /></densitygradient>"
+                                          "<densitydepth mkfluid=\"1\"><posswl x=\"0\" y=\"0\" z=\"0.5\" />"
+                                          "<gravity x=\"1\" y=\"0\" z=\"-9.81\" /><rhop0 value=\"1100\" />"
+                                          "<gamma value=\"6.7\" /><b value=\"2e5\" /></densitydepth>"
+                                          "<moverandom mkfluid=\"1\""}}),
+                            &st);
+    ASSERT_EQ(m.particles.size(), base.particles.size());
+    const surge::Vec3 g(1, 0, -9.81), swl(0, 0, 0.5);
+    std::size_t n0 = 0, n1 = 0;
+    for (std::size_t i = 0; i < m.particles.size(); ++i) {
+        const surge::Vec3 r = m.particles.position(i);
+        const float rho = m.particles.rho[i];
+        if (m.particles.type[i] != ParticleType::Fluid) {
+            EXPECT_EQ(rho, base.particles.rho[i]) << i;
+        } else if (m.particles.mk[i] == m.mkfluidfirst) {
+            EXPECT_NEAR(rho, 1000 + 10 * r.z(), 1e-4) << i;
+            ++n0;
+        } else {
+            EXPECT_NEAR(rho, 1100 * std::pow(1 + 1100 * (r - swl).dot(g) / 2e5, 1 / 6.7), 1e-4) << i;
+            ++n1;
+        }
+    }
+    EXPECT_EQ(n0, 50u * 20u);   // x 0.02 ... 1.0 (50 columns), z 0.02 ... 0.4 (20 rows)
+    EXPECT_GT(n1, 0u);
+    EXPECT_TRUE(has_note(st, "initials <densitygradient> (line 47): density from 1000 to 1004 kg/m^3 along (0, 0, 0) -> (0, 0, 0.4) for 1000 particles"));
+    EXPECT_TRUE(has_note(st, "hydrostatic density below the still water"));
+
+    const auto a = gen_text(d2, variant("CaseInitials_Def.xml", {{"<moverandom mkfluid=\"1\"", "<densitydepth mkfluid=\"0\" /><moverandom mkfluid=\"1\""}}));
+    double ztop = -1;
+    for (std::size_t i = 0; i < a.particles.size(); ++i)
+        if (a.particles.type[i] == ParticleType::Fluid && a.particles.mk[i] == a.mkfluidfirst) ztop = std::max(ztop, a.particles.position(i).z());
+    EXPECT_NEAR(ztop, 0.4, 1e-12);   // the top row (z = 0.02 ... 0.4; the bed takes z = 0)
+    const auto& c = a.constants;
+    for (std::size_t i = 0; i < a.particles.size(); ++i) {
+        if (a.particles.type[i] != ParticleType::Fluid || a.particles.mk[i] != a.mkfluidfirst) continue;
+        const double z = a.particles.position(i).z();
+        EXPECT_NEAR(a.particles.rho[i], c.rhop0 * std::pow(1 + c.rhop0 * 9.81 * (ztop - z) / c.b, 1 / c.gamma), 1e-4) << i;
+    }
+
+    const std::string f = "CaseInitials_Def.xml";
+    auto with = [&](const std::string& e) { return variant(f, {{"<moverandom mkfluid=\"1\"", e + "<moverandom mkfluid=\"1\""}}); };
+    EXPECT_NE(error_of(with("<densitygradient mkfluid=\"0\"><pos1 x=\"0\" y=\"0\" z=\"0\" rhop=\"1000\" /></densitygradient>"))
+                  .find("<pos2>"), std::string::npos);
+    EXPECT_NE(error_of(with("<densitygradient mkfluid=\"0\"><pos1 x=\"0\" y=\"0\" z=\"0\" rhop=\"1000\" />"
+                            "<pos2 x=\"0\" y=\"0\" z=\"0\" rhop=\"1001\" /></densitygradient>"))
+                  .find("pos2 is the same point as pos1"), std::string::npos);
+    EXPECT_NE(error_of(with("<densitydepth mkfluid=\"0\"><gamma value=\"0\" /></densitydepth>")).find("gamma must be positive"),
+              std::string::npos);
+    EXPECT_NE(error_of(with("<densitygradient mkfluid=\"0\"><pos1 x=\"0\" y=\"0\" z=\"0\" rhop=\"1000\" />"
+                            "<pos2 x=\"0\" y=\"0\" z=\"0.01\" rhop=\"0\" /></densitygradient>"))
+                  .find("rhop must be positive"), std::string::npos);
+    EXPECT_NE(error_of(with("<densitygradient mkfluid=\"0\"><pos1 x=\"0\" y=\"0\" z=\"0\" rhop=\"1000\" />"
+                            "<pos2 x=\"0\" y=\"0\" z=\"0.01\" rhop=\"900\" /></densitygradient>"))
+                  .find("gives a density that is not positive"), std::string::npos);
 }

@@ -173,7 +173,7 @@ const char* kHandXml = R"XML(<?xml version="1.0" encoding="UTF-8" ?>
 
 // ---- 2. the rules, attribute by attribute -------------------------------------------------
 
-enum class Kind { Same, Length, Time, Velocity, AngVel, Freq, Mass, Inertia, DomainLength };
+enum class Kind { Same, Length, Time, Velocity, AngVel, Freq, Mass, Inertia, DomainLength, Pressure };
 
 bool is_xyz(const std::string& a) { return a == "x" || a == "y" || a == "z"; }
 bool auto_off(const XMLElement* e) { return e->Attribute("auto", "false"); }
@@ -207,14 +207,22 @@ Kind expected_kind(const XMLElement* e, const std::string& a) {
         if (a[0] == 'z') return Kind::Length;
     }
     if (el == "moverandom" && a.rfind("dp", 0) == 0) return Kind::Length;
+    if ((el == "pos1" || el == "pos2") && up == "densitygradient" && is_xyz(a)) return Kind::Length;
+    if (el == "posswl" && is_xyz(a)) return Kind::Length;
+    if (el == "b" && up == "densitydepth" && v) return Kind::Pressure;   // rhop0 g depth / b stays the same
     if ((el == "pointini" || el == "pointend" || ((el == "point1" || el == "point2") && up == "dampingcylinder")) &&
         is_xyz(a))
         return Kind::Length;
     if ((el == "limitmin" || el == "limitmax") && (a == "radius" || is_xyz(a))) return Kind::Length;
     if (el == "savemotion" && (a == "xpos" || a == "ypos" || a == "zpos")) return Kind::Length;
     if (el == "savemotion" && (a == "time" || a == "timedt")) return Kind::Time;
-    if ((up == "piston" || up == "piston_spectrum") && v && (el == "depth" || el == "waveheight")) return Kind::Length;
-    if ((up == "piston" || up == "piston_spectrum") && v &&
+    const bool series = el == "saveserie" || el == "saveseriewaves" || el == "calcserielength";
+    if (series && (a == "timemin" || a == "timemax" || a == "timedt")) return Kind::Time;
+    if (series && a == "xpos") return Kind::Length;
+    const bool paddle = up == "piston" || up == "piston_spectrum" || up == "flap" || up == "flap_spectrum";
+    if (paddle && v && (el == "depth" || el == "waveheight" || el == "variabledraft")) return Kind::Length;
+    if ((el == "flapaxis0" || el == "flapaxis1") && is_xyz(a)) return Kind::Length;
+    if (paddle && v &&
         (el == "start" || el == "duration" || el == "waveperiod" || el == "ramptime" || el == "serieini"))
         return Kind::Time;
     if (el == "overlimit" && v) return Kind::Length;
@@ -244,6 +252,7 @@ Kind expected_kind(const XMLElement* e, const std::string& a) {
 double factor(Kind k, int dim) {
     switch (k) {
         case Kind::Length:
+        case Kind::Pressure:
         case Kind::DomainLength: return kS;
         case Kind::Time:
         case Kind::Velocity: return std::sqrt(kS);
@@ -502,35 +511,65 @@ TEST(Scale, EveryNumberOfTheFlumesObeysTheRules) {
     EXPECT_NEAR(massbody(a3), 0.002015 * 8000, 1e-12 * 16.12);
 }
 
-// casedef/initials (velocity vectors and profiles, moverandom, move, densityuniform, with
-// onlypos): every number obeys the rules, and the scaled case's particles are the original's
-// at S times the positions (moverandom's displacements and move's vector scale with them).
+// casedef/initials (velocity vectors and profiles, moverandom, move, densityuniform,
+// densitygradient, densitydepth, with onlypos): every number obeys the rules, and the scaled
+// case's particles are the original's at S times the positions (moverandom's displacements
+// and move's vector scale with them), with the same densities (Froude similarity keeps
+// rho; the hydrostatic law's rhop0 g depth / b is the same at both scales).
 TEST(Scale, InitialsScaleAsTheirDimensions) {
     TempDir d;
     std::string xml = surge::test::read_file(surge::test::source_dir() / "tests/gencase/cases/CaseInitials_Def.xml");
     const std::string at = "<moverandom mkfluid=\"1\"";
     ASSERT_NE(xml.find(at), std::string::npos);
     xml.insert(xml.find(at), "<move mkfluid=\"0\" x=\"0.004\" y=\"0\" z=\"0\"><onlypos><posmax x=\"0.5\" /></onlypos></move>"
-                             "<densityuniform mkfluid=\"1\" rhop=\"1003\" />\n            ");
+                             "<densityuniform mkfluid=\"1\" rhop=\"1003\" />\n            "
+                             "<densitygradient mkfluid=\"0\"><pos1 x=\"0\" y=\"0\" z=\"0\" rhop=\"1000\" />"
+                             "<pos2 x=\"0\" y=\"0\" z=\"0.4\" rhop=\"1004\" /><onlypos><posmin x=\"0.6\" /></onlypos></densitygradient>"
+                             "<densitydepth mkfluid=\"1\"><posswl x=\"0\" y=\"0\" z=\"0.5\" /><gravity x=\"0\" y=\"0\" z=\"-9.81\" />"
+                             "<b value=\"2e5\" /></densitydepth>\n            ");
     surge::test::write_file(d / "ini.xml", xml);
     const auto r = scale(d / "ini.xml", "20", d / "ini_x20.xml");
     ASSERT_EQ(r.exit_code, 0) << r.output;
     const Compared c = compare_files(d / "ini.xml", d / "ini_x20.xml", 2);
     EXPECT_TRUE(c.tally.problems.empty()) << join(c.tally.problems);
     EXPECT_GE(c.tally.count(Kind::Velocity), 8);   // x, y, z of two vectors, v and v2
+    EXPECT_EQ(c.tally.count(Kind::Pressure), 1);   // densitydepth's b
     expect_same_particles_scaled(d / "ini.xml", d / "ini_x20.xml", d);
+    const auto ma = surge::read_case_file((d / "orig_case/case.h5").string());
+    const auto mb = surge::read_case_file((d / "scaled_case/case.h5").string());
+    ASSERT_EQ(ma.particles.size(), mb.particles.size());
+    std::size_t differ = 0;
+    for (std::size_t i = 0; i < ma.particles.size(); ++i)
+        differ += std::fabs(ma.particles.rho[i] - mb.particles.rho[i]) > 1e-6f * ma.particles.rho[i];
+    EXPECT_EQ(differ, 0u) << "densities differ between the scales";
 }
 
-// The wave examples: a regular and an irregular piston, a damping zone, swl gauges.
+// The wave examples: a regular and an irregular piston, a damping zone, swl gauges; a regular
+// and an irregular flap.
 TEST(Scale, WaveExamplesObeyTheRules) {
     TempDir d;
-    for (const char* name : {"regular_waves2d.xml", "irregular_waves2d.xml"}) {
+    for (const char* name : {"regular_waves2d.xml", "irregular_waves2d.xml", "flap_waves2d.xml"}) {
         const Compared c = compare_files(surge::test::example(name), scaled_example(name, d), 2);
         EXPECT_TRUE(c.tally.problems.empty()) << name << ":\n" << join(c.tally.problems);
         EXPECT_GE(c.tally.count(Kind::Length), 15) << name;
         EXPECT_GE(c.tally.count(Kind::Time), 4) << name;
         EXPECT_GE(c.tally.count(Kind::Freq), 1) << name;   // redumax
     }
+    const fs::path flap = surge::test::source_dir() / "tests/gencase/cases/CaseFlap_Def.xml";
+    const auto r = scale(flap, "20", d / "flap_x20.xml");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const Compared c = compare_files(flap, d / "flap_x20.xml", 2);
+    EXPECT_TRUE(c.tally.problems.empty()) << join(c.tally.problems);
+    // Spot checks of the table on the regular flap: lengths x S, the period x sqrt(S).
+    tinyxml2::XMLDocument doc;
+    ASSERT_EQ(doc.LoadFile((d / "flap_x20.xml").string().c_str()), tinyxml2::XML_SUCCESS);
+    const XMLElement* f = doc.RootElement()->FirstChildElement("execution")->FirstChildElement("special")
+                              ->FirstChildElement("wavepaddles")->FirstChildElement("flap");
+    ASSERT_NE(f, nullptr);
+    EXPECT_NEAR(f->FirstChildElement("variabledraft")->DoubleAttribute("value"), -0.4, 1e-12);
+    EXPECT_NEAR(f->FirstChildElement("flapaxis0")->DoubleAttribute("x"), 1.7, 1e-12);
+    EXPECT_NEAR(f->FirstChildElement("flapaxis1")->DoubleAttribute("y"), 20, 1e-12);
+    EXPECT_NEAR(f->FirstChildElement("waveperiod")->DoubleAttribute("value"), 0.8 * std::sqrt(20.0), 1e-12);
 }
 
 TEST(Scale, HandWrittenCaseObeysTheRulesIn2D) {

@@ -13,8 +13,9 @@
 //    part of the wave.
 //  - The damping zone leaves a reflected wave below 10 % of the incident one (the issue's
 //    figure); without it the end wall reflects all of it.
-// And an irregular sea (examples/irregular_waves2d.xml), its Hm0 at two gauges against the
-// linear sea the paddle is driven for (the last test).
+// A flap (examples/flap_waves2d.xml) makes the mild case's wave, hinged on the bed, with the
+// same criteria. And an irregular sea (examples/irregular_waves2d.xml), its Hm0 at two gauges
+// against the linear sea the paddle is driven for (the last test).
 // The steep case with waveorder 1 checks the linear transfer function alone, with the same
 // criteria. At kd = 1.185 Madsen's second-order stroke is 0.3 % of the first-order one (the
 // correction changes sign near kd = 1.16), so there both orders make the same wave; the mild
@@ -123,6 +124,17 @@ TEST(WavemakerValidation, FirstOrderPistonSteepWave) {
     const WaveFigures f = analyse(run_variant("SURGE_REGULAR_WAVES1_CASE", d, "regular_waves2d.xml",
                                               "<waveorder value=\"2\" />", "<waveorder value=\"1\" />"),
                                   kSteep);
+    EXPECT_NEAR(f.gauge_height, kH, 0.05 * kH);
+    EXPECT_LT(f.sep.coefficient, 0.10);
+}
+
+// SURGE_FLAP_WAVES_CASE=DIR: a finished run of examples/flap_waves2d.xml, the mild case's wave
+// (d = 0.148 m, T = 0.78 s, H = 0.04 m) from a flap hinged on the bed, first order: the
+// flap's transfer function (waves/paddle_transfer.hpp) sets the stroke, so the height at the
+// gauge checks it as the piston cases check Biesel's.
+TEST(WavemakerValidation, FlapMildWave) {
+    test::TempDir d;
+    const WaveFigures f = analyse(run_variant("SURGE_FLAP_WAVES_CASE", d, "flap_waves2d.xml", "", ""), kMild);
     EXPECT_NEAR(f.gauge_height, kH, 0.05 * kH);
     EXPECT_LT(f.sep.coefficient, 0.10);
 }

@@ -1,6 +1,7 @@
 #include "surge/solver/waves/motion.hpp"
 
 #include "surge/core/errors.hpp"
+#include "surge/solver/waves/flap_driver.hpp"
 #include "surge/solver/waves/piston_driver.hpp"
 #include "surge/solver/waves/piston_regular.hpp"
 #include "surge/solver/waves/piston_spectrum.hpp"
@@ -248,15 +249,16 @@ int absolute_mkbound(const CaseModel& model, int mkbound) {
 std::vector<std::unique_ptr<PoseDriver>> make_drivers(const CaseModel& model) {
     // Floating bodies are not here: the solver drives them (FloatingSystem, wcsph_floating.cpp).
     std::vector<std::unique_ptr<PoseDriver>> out;
-    // A piston's mkbound usually also has an objreal with only mvnull: DualSPHysics needs
-    // it to make the particles moving, and the wavemaker then drives them. So the piston
-    // wins over an mvnull-only objreal; an objreal with a real motion for the same
-    // mkbound is an error (two motions for one body, one would be silently dropped).
+    // A wavemaker's (piston's or flap's) mkbound usually also has an objreal with only
+    // mvnull: DualSPHysics needs it to make the particles moving, and the wavemaker then
+    // drives them. So the wavemaker wins over an mvnull-only objreal; an objreal with a real
+    // motion for the same mkbound is an error (two motions for one body, one would be
+    // silently dropped).
     const std::vector<int> piston_mkbounds = model.wavemaker_mkbounds();
     for (std::size_t i = 0; i < piston_mkbounds.size(); ++i)
         for (std::size_t j = 0; j < i; ++j)
             if (piston_mkbounds[i] == piston_mkbounds[j])
-                throw RunError("execution/special/wavepaddles: two pistons for mkbound " +
+                throw RunError("execution/special/wavepaddles: two wavemakers for mkbound " +
                                std::to_string(piston_mkbounds[i]));
     const double gravity = model.constants.gravity.norm();
     for (const auto& p : model.pistons)
@@ -268,6 +270,7 @@ std::vector<std::unique_ptr<PoseDriver>> make_drivers(const CaseModel& model) {
     for (const auto& p : model.spectrum_pistons)
         out.push_back(std::make_unique<PistonSpectrumDriver>(
             p, gravity, std::vector<int>{absolute_mkbound(model, p.mkbound)}));
+    for (auto& d : make_flap_drivers(model, gravity)) out.push_back(std::move(d));
     for (const auto& g : model.motions) {
         std::vector<int> mks;
         for (int mb : g.mkbounds) {
@@ -280,8 +283,8 @@ std::vector<std::unique_ptr<PoseDriver>> make_drivers(const CaseModel& model) {
                 if (s.kind != "mvnull")
                     throw RunError("casedef/motion objreal ref=" + std::to_string(g.ref) +
                                    " moves mkbound " + std::to_string(mb) + " with '" + s.kind +
-                                   "', which is also a piston wavemaker: give it only "
-                                   "mvnull (the piston drives it) or remove the piston");
+                                   "', which is also a wavemaker: give it only "
+                                   "mvnull (the wavemaker drives it) or remove the wavemaker");
         }
         if (!mks.empty()) out.push_back(std::make_unique<ImposedMotion>(g, std::move(mks)));
     }

@@ -6,7 +6,7 @@
 
 namespace surge::solver {
 
-RegularPaddle regular_paddle(const PistonRegular& p, double gravity) {
+RegularPaddle regular_paddle(const PistonRegular& p, double gravity, const PaddleShape& shape) {
     RegularWaveParams w;
     w.depth = p.depth;
     w.height = p.waveheight;
@@ -18,10 +18,11 @@ RegularPaddle regular_paddle(const PistonRegular& p, double gravity) {
     w.ramp_periods = p.ramp;
     w.start = p.start;
     w.duration = p.duration;
+    w.shape = shape;
     try {
         return RegularPaddle(w);
     } catch (const std::invalid_argument& e) {
-        throw RunError("piston mkbound " + std::to_string(p.mkbound) + ": " + e.what());
+        throw RunError(std::string(shape.flap ? "flap" : "piston") + " mkbound " + std::to_string(p.mkbound) + ": " + e.what());
     }
 }
 

@@ -6,8 +6,9 @@
 
 namespace surge::solver {
 
-IrregularPaddle irregular_paddle(const PistonSpectrum& p, double gravity) {
-    const std::string where = "piston_spectrum mkbound " + std::to_string(p.mkbound) + ": ";
+IrregularPaddle irregular_paddle(const PistonSpectrum& p, double gravity, const PaddleShape& shape) {
+    const std::string where =
+        std::string(shape.flap ? "flap_spectrum" : "piston_spectrum") + " mkbound " + std::to_string(p.mkbound) + ": ";
     SeaState sea;
     if (p.spectrum == "jonswap") sea.shape = SpectrumShape::Jonswap;
     else if (p.spectrum == "pierson-moskowitz") sea.shape = SpectrumShape::PiersonMoskowitz;
@@ -29,6 +30,7 @@ IrregularPaddle irregular_paddle(const PistonSpectrum& p, double gravity) {
     w.ramp_time = p.ramptime;
     w.start = p.start;
     w.duration = p.duration;
+    w.shape = shape;
     try {
         if (p.randomseed < 0) throw std::invalid_argument("randomseed must not be negative");
         return IrregularPaddle(discretise(sea, p.waves, grid, static_cast<unsigned>(p.randomseed)), w);

@@ -25,21 +25,19 @@ double dispersion_wavenumber(double omega, double depth, double gravity) {
     return k;
 }
 
-double piston_transfer(double kd) {
-    const double s = std::sinh(kd), c = std::cosh(kd);
-    return 2 * s * s / (s * c + kd);
-}
-
 RegularPaddle::RegularPaddle(const RegularWaveParams& p) : p_(p) {
     if (!(p.depth > 0) || !(p.height > 0) || !(p.period > 0) || !(p.gravity > 0))
         throw std::invalid_argument("regular wave needs depth, waveheight, waveperiod and gravity > 0");
     if (p.order != 1 && p.order != 2) throw std::invalid_argument("waveorder must be 1 or 2");
+    if (p.shape.flap && p.order != 1) throw std::invalid_argument("a flap makes first-order waves only");
+    if (p.shape.flap && !(p.shape.hinge_height < p.depth))
+        throw std::invalid_argument("the flap's hinge (variabledraft) must lie below the still water (< depth)");
     if (p.ramp_periods < 0 || p.duration < 0)
         throw std::invalid_argument("ramp and duration must not be negative");
     omega_ = 2 * kPi / p.period;
     k_ = dispersion_wavenumber(omega_, p.depth, p.gravity);
     const double kd = k_ * p.depth, s = std::sinh(kd), c = std::cosh(kd);
-    m1_ = piston_transfer(kd);
+    m1_ = paddle_transfer(p.shape, k_, p.depth);
     a1_ = 0.5 * p.height / m1_;
     if (p.order == 2)
         a2_ = p.height * p.height / (32 * p.depth) * (3 * c / (s * s * s) - 2 / m1_);

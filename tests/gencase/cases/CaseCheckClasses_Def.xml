@@ -2,7 +2,7 @@
 <!-- For `surge gencase --check`: one element of each class. Used: the constants, the     -->
 <!-- drawing, the parameters. Used differently: <normals> and its <norplane>, drawbeach.  -->
 <!-- Ignored: mkorientbound, masspart, a switched-off element, an attribute Surge does    -->
-<!-- not read, an output-only parameter. Refused: densitydepth, drawellipsoid.            -->
+<!-- not read, an output-only parameter. Refused: densitymesh, drawellipsoid.             -->
 <case>
     <casedef>
         <constantsdef>
@@ -38,7 +38,7 @@
             <floating mkbound="2" rhopbody="3000" />
         </_floatings>
         <initials>
-            <densitydepth mkfluid="0" />
+            <densitymesh mkfluid="0" />
         </initials>
         <normals>
             <norplane mkbound="0"><point x="0" y="0" z="0" /><normal x="0" y="0" z="1" /></norplane>

@@ -206,6 +206,29 @@ struct PistonSpectrum {
     double ramptime = 0;        // s
 };
 
+// The hinge of a flap wavemaker (wavepaddles/flap, flap_spectrum): the paddle's particles
+// rotate about the axis through axis0 and axis1, a positive angle moving the paddle's top
+// towards (axis1 - axis0) x (0, 0, 1); variabledraft is the hinge's height above the bed
+// (negative: below it), so the lever from hinge to still water is depth - variabledraft.
+struct FlapHinge {
+    Vec3 axis0{0, 0, 0};
+    Vec3 axis1{0, 1, 0};
+    double variabledraft = 0;   // m
+};
+
+// execution/special/wavepaddles/flap: regular waves of first order from a flap. `wave` holds
+// the fields the element shares with <piston> (its pistondir and waveorder unused).
+struct FlapRegular {
+    PistonRegular wave;
+    FlapHinge hinge;
+};
+
+// execution/special/wavepaddles/flap_spectrum: irregular waves from a flap, first order.
+struct FlapSpectrum {
+    PistonSpectrum wave;
+    FlapHinge hinge;
+};
+
 // execution/special/damping/dampingzone: fluid velocity reduced between two planes
 // (solver/waves/damping_zone.hpp). The optional domain restricts it to a prism: a polygon in
 // x-y (domain_xy, its corners in order) between domain_zmin and domain_zmax.
@@ -342,6 +365,8 @@ struct CaseModel {
     std::vector<PistonSolitary> pistons;
     std::vector<PistonRegular> regular_pistons;
     std::vector<PistonSpectrum> spectrum_pistons;
+    std::vector<FlapRegular> regular_flaps;
+    std::vector<FlapSpectrum> spectrum_flaps;
     std::vector<DampingZone> damping;
     std::vector<DampingBox> damping_boxes;
     std::vector<DampingCylinder> damping_cylinders;

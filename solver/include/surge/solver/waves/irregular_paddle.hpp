@@ -1,9 +1,10 @@
-// Piston wavemaker trajectory for irregular waves, first order
-// (execution/special/wavepaddles/piston_spectrum).
+// Wavemaker trajectory for irregular waves, first order, of a piston
+// (execution/special/wavepaddles/piston_spectrum) or a flap (flap_spectrum), X(t) being the
+// displacement of the paddle's still-water point.
 //
 // Each component of the sea (wave_spectrum.hpp), of amplitude a_i, frequency f_i and phase
-// phi_i, is made by its own sinusoid of the piston, through the linear transfer function of
-// regular_paddle.hpp (Biesel 1951):
+// phi_i, is made by its own sinusoid of the paddle, through the paddle's linear transfer
+// function (paddle_transfer.hpp; Biesel 1951):
 //     X(t) = sum_i a_i / m1(k_i d) sin(w_i tau + phi_i),   w_i^2 = g k_i tanh(k_i d),
 //     eta(x, t) = sum_i a_i cos(w_i tau + phi_i - k_i x),   tau = t - start + t0,
 // the superposition linear theory allows. t0 is `serieini`, the time into the series at
@@ -13,6 +14,7 @@
 // before start the piston is at rest, after start + duration (duration 0: never) it stays.
 #pragma once
 
+#include "surge/solver/waves/paddle_transfer.hpp"
 #include "surge/solver/waves/wave_spectrum.hpp"
 
 #include <vector>
@@ -28,12 +30,13 @@ struct IrregularWaveParams {
     double ramp_time = 0;    // s (0: none)
     double start = 0;        // s
     double duration = 0;     // s (0: to the end of the run)
+    PaddleShape shape;       // piston (default) or flap
 };
 
 class IrregularPaddle {
 public:
     // Throws std::invalid_argument for non-positive depth or gravity, no component, or a
-    // negative ramp, serieini or duration.
+    // negative ramp, serieini or duration, or a flap hinge at or above the still water.
     IrregularPaddle(std::vector<WaveComponent> sea, const IrregularWaveParams& p);
 
     const std::vector<WaveComponent>& components() const { return sea_; }

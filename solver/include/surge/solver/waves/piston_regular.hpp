@@ -11,9 +11,9 @@
 
 namespace surge::solver {
 
-// The paddle theory of a piston element; throws RunError naming the mkbound for a
-// non-physical wave.
-RegularPaddle regular_paddle(const PistonRegular& p, double gravity);
+// The paddle theory of a piston element, or of a flap's (shape.flap, whose element is then
+// named "flap" in messages); throws RunError naming the mkbound for a non-physical wave.
+RegularPaddle regular_paddle(const PistonRegular& p, double gravity, const PaddleShape& shape = {});
 
 class PistonRegularDriver : public PistonPoseDriver {
 public:

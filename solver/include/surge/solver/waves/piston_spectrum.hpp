@@ -12,8 +12,9 @@ namespace surge::solver {
 
 // The paddle theory of a piston_spectrum element: spectrum "jonswap" or
 // "pierson-moskowitz"; discretization regular, or random (stretched and cosstretched are
-// drawn as random, docs/waves.md). Throws RunError naming the mkbound otherwise.
-IrregularPaddle irregular_paddle(const PistonSpectrum& p, double gravity);
+// drawn as random, docs/waves.md). shape: a piston, or a flap (whose element is then named
+// "flap_spectrum" in messages). Throws RunError naming the mkbound otherwise.
+IrregularPaddle irregular_paddle(const PistonSpectrum& p, double gravity, const PaddleShape& shape = {});
 
 class PistonSpectrumDriver : public PistonPoseDriver {
 public:

@@ -1,14 +1,14 @@
-// Piston wavemaker trajectory for regular waves, first or second order
-// (execution/special/wavepaddles/piston, DualSPHysics' waveorder 1 or 2).
+// Wavemaker trajectory for regular waves: a piston of first or second order
+// (execution/special/wavepaddles/piston, DualSPHysics' waveorder 1 or 2) or a flap of first
+// order (wavepaddles/flap), X(t) being the displacement of the paddle's still-water point.
 //
-// Linear wavemaker theory (Biesel 1951; Dean & Dalrymple 1991, sec. 6.2): a piston moving
+// Linear wavemaker theory (Biesel 1951; Dean & Dalrymple 1991, sec. 6.2): a paddle moving
 // X(t) = S/2 sin(w t + phi) in water of depth d makes far from the paddle the progressive wave
 //     eta(x, t) = H/2 cos(w t + phi - k x),   w^2 = g k tanh(k d),
-// of height H = m1 S, with the transfer function
-//     m1 = H / S = 2 sinh^2(kd) / (sinh(kd) cosh(kd) + kd)
-// (-> kd in shallow water, -> 2 in deep water).
+// of height H = m1 S, m1 the paddle's transfer function (paddle_transfer.hpp; for a piston
+// m1 = 2 sinh^2(kd) / (sinh(kd) cosh(kd) + kd), -> kd in shallow water, -> 2 in deep water).
 //
-// Second order (Madsen 1971, the form DualSPHysics documents, Altomare et al. 2017, Coastal
+// Second order (pistons only) (Madsen 1971, the form DualSPHysics documents, Altomare et al. 2017, Coastal
 // Eng. 127): a first-order paddle also radiates a free second harmonic that travels at its own
 // celerity and makes the height vary along the flume. Adding
 //     X2(t) = H^2 / (32 d) (3 cosh(kd) / sinh^3(kd) - 2 / m1) sin(2 w t + 2 phi)
@@ -24,6 +24,8 @@
 // where it is.
 #pragma once
 
+#include "surge/solver/waves/paddle_transfer.hpp"
+
 namespace surge::solver {
 
 struct RegularWaveParams {
@@ -37,23 +39,23 @@ struct RegularWaveParams {
     double ramp_periods = 0; // ramp length in periods (0: none)
     double start = 0;        // s
     double duration = 0;     // s (0: to the end of the run)
+    PaddleShape shape;       // piston (default) or flap
 };
 
 // Wave number of w^2 = g k tanh(k d) (Newton from the Eckart 1952 approximation).
 double dispersion_wavenumber(double omega, double depth, double gravity);
-// Biesel's piston transfer function m1 = H / S = 2 sinh^2(kd) / (sinh(kd) cosh(kd) + kd).
-double piston_transfer(double kd);
 
 class RegularPaddle {
 public:
     // Throws std::invalid_argument for non-positive depth, height, period or gravity, an
-    // order other than 1 or 2, or a negative ramp or duration.
+    // order other than 1 or 2, second order for a flap, a flap hinge at or above the still
+    // water, or a negative ramp or duration.
     explicit RegularPaddle(const RegularWaveParams& p);
 
     double k() const { return k_; }
     double omega() const { return omega_; }
     double wavelength() const;
-    // Biesel transfer function m1 = H/S.
+    // The paddle's transfer function m1 = H/S.
     double transfer() const { return m1_; }
     // Amplitudes of the two harmonics of the paddle displacement (before gain and ramp): S/2
     // and the second-order one (0 at first order).

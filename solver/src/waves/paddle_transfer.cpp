@@ -1,0 +1,23 @@
+#include "surge/solver/waves/paddle_transfer.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace surge::solver {
+
+double piston_transfer(double kd) {
+    const double s = std::sinh(kd), c = std::cosh(kd);
+    return 2 * s * s / (s * c + kd);
+}
+
+double flap_transfer(double k, double depth, double hinge_height) {
+    const double kd = k * depth, kl = k * (depth - hinge_height), s = std::sinh(kd);
+    const double moment = s - (std::cosh(kd) - std::cosh(k * std::max(hinge_height, 0.0))) / kl;
+    return 4 * s * moment / (std::sinh(2 * kd) + 2 * kd);
+}
+
+double paddle_transfer(const PaddleShape& shape, double k, double depth) {
+    return shape.flap ? flap_transfer(k, depth, shape.hinge_height) : piston_transfer(k * depth);
+}
+
+}  // namespace surge::solver
