@@ -39,9 +39,10 @@ NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(Domain, min, max)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(MotionSegment, kind, duration, velocity,
                                                 acceleration, ang_velocity, ang_acceleration,
                                                 vel_prev, axis_p1, axis_p2, ref, freq, ampl, phase,
-                                                phase_in_deg, sinu_freq, sinu_ampl, sinu_phase,
+                                                sinu_freq, sinu_ampl, sinu_phase,
                                                 phase_prev, file, sample_time, sample_pos,
-                                                sample_ang, next)
+                                                sample_ang, sample_euler, euler_axes, euler_intrinsic,
+                                                center, movecenter, next)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(MotionGroup, ref, mkbounds, segments, first)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(PistonSolitary::Wave, startcoef, waveheight)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(PistonSolitary, mkbound, theory, start, depth,
@@ -55,6 +56,8 @@ NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(PistonSpectrum, mkbound, start, 
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(FlapHinge, axis0, axis1, variabledraft)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(FlapRegular, wave, hinge)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(FlapSpectrum, wave, hinge)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(BodyLink, kind, name, mkbound1, mkbound2, point1, point2, axis,
+                                                stiffness, damping, rest_length)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(DampingZone, limitmin, limitmax, overlimit, redumax,
                                                 factorxyz, has_domain, domain_xy, domain_zmin,
                                                 domain_zmax)
@@ -103,6 +106,7 @@ nlohmann::json config_to_json(const CaseModel& m) {
     j["damping_boxes"] = m.damping_boxes;
     j["damping_cylinders"] = m.damping_cylinders;
     j["floatings"] = m.floatings;
+    j["links"] = m.links;
     j["contact"] = m.contact;
     j["gauges"] = m.gauges;
     j["solids"] = m.solids;
@@ -133,6 +137,7 @@ void config_from_json(const nlohmann::json& j, CaseModel& m) {
     m.damping_boxes = j.value("damping_boxes", std::vector<DampingBox>{});
     m.damping_cylinders = j.value("damping_cylinders", std::vector<DampingCylinder>{});
     m.floatings = j.at("floatings").get<std::vector<FloatingBody>>();
+    m.links = j.value("links", std::vector<BodyLink>{});
     m.contact = j.at("contact").get<ContactSettings>();
     m.gauges = j.at("gauges").get<std::vector<Gauge>>();
     m.solids = j.value("solids", std::vector<SolidGeometry>{});

@@ -82,6 +82,9 @@ struct CaseXml {
     // options it reads but does otherwise (printed as "note:" lines, kept in the summary).
     std::vector<std::string> notes;
     std::vector<InitialOp> initials;
+    // mvrotadvfile / mvpathfile segments whose file turns the body about x or z, checked
+    // against the case's dimension once the definition is read (2-D turns about y only).
+    std::vector<const xml::Elem*> off_plane_turns;
     std::map<std::size_t, const xml::Elem*> force_targets;   // force gauge index -> its <target>
 };
 

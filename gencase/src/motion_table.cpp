@@ -94,13 +94,23 @@ FileMotion read_file_motion(const xml::Ctx& ctx, const xml::Elem* segment, const
     };
     const int ct = column("fieldtime");
     std::vector<int> wanted;
-    const char* names[3] = {"fieldx", "fieldy", "fieldz"};
-    for (int a = 0; a < 3; ++a) {
-        const int c = column(names[a]);
-        fm.given[a] = c >= 0;
-        if (c >= 0) wanted.push_back(c);
+    const bool euler = !std::strcmp(segment->Name(), "mvrotadvfile") || !std::strcmp(segment->Name(), "mvpathfile");
+    if (std::strcmp(segment->Name(), "mvrotadvfile")) {
+        const char* names[3] = {"fieldx", "fieldy", "fieldz"};
+        for (int a = 0; a < 3; ++a) {
+            const int c = column(names[a]);
+            fm.given[a] = c >= 0;
+            if (c >= 0) wanted.push_back(c);
+        }
+        if (wanted.empty()) fail(ctx, f, "needs at least one of fieldx, fieldy, fieldz");
     }
-    if (wanted.empty()) fail(ctx, f, "needs at least one of fieldx, fieldy, fieldz");
+    if (euler) {
+        for (const char* name : {"fieldang1", "fieldang2", "fieldang3"}) {
+            const int c = column(name);
+            if (c < 0) fail(ctx, f, std::string("needs ") + name + " (the column of an Euler angle; all three are needed)");
+            wanted.push_back(c);
+        }
+    }
     fm.table = read_motion_table(fm.path, fm.path, element, fields, ct, wanted);
     return fm;
 }

@@ -28,14 +28,17 @@ MotionTable read_motion_table(const std::string& path, const std::string& shown_
                               const std::vector<int>& wanted);
 
 // The rows of a file motion `segment` (mvrectfile and its older names mvfile, mvpredef;
-// mvrotfile), read once for gencase and for surge scale: <file name="..."/> relative to the
-// XML's folder (ctx.dir); mvrectfile's columns from fields, fieldtime and fieldx/y/z (at
-// least one, each a column of fields), mvrotfile's rows "time angle". Every problem is a
-// one-line InputError; `element` names the segment in the data file's messages.
+// mvrotfile; mvrotadvfile, mvpathfile), read once for gencase and for surge scale:
+// <file name="..."/> relative to the XML's folder (ctx.dir); mvrectfile's columns from
+// fields, fieldtime and fieldx/y/z (at least one, each a column of fields), mvrotfile's rows
+// "time angle", mvrotadvfile's fieldang1/2/3 (all three), mvpathfile's fieldx/y/z (at least
+// one) and fieldang1/2/3. Every problem is a one-line InputError; `element` names the
+// segment in the data file's messages.
 struct FileMotion {
     std::string path;              // the data file, resolved
-    MotionTable table;             // values: the given components in x, y, z order, or the angle
-    std::array<bool, 3> given{};   // mvrectfile: which of x, y, z the file gives
+    MotionTable table;             // values: the given components in x, y, z order, then the
+                                   // three Euler angles; or mvrotfile's angle
+    std::array<bool, 3> given{};   // mvrectfile, mvpathfile: which of x, y, z the file gives
 };
 FileMotion read_file_motion(const xml::Ctx& ctx, const xml::Elem* segment, const std::string& element);
 

@@ -321,6 +321,9 @@ CaseXml read_case_xml(const std::string& path, double dp_override, CaseModel& m)
         if (std::string(k->Name()) == "definition") read_definition(x, k, dp_override, m);
     });
     req_child(x.ctx, geometry, "definition");
+    if (m.dim == 2 && !x.off_plane_turns.empty())
+        fail(x.ctx, x.off_plane_turns.front(),
+             "a 2-D case turns about y only (expected the file's Euler angles about x and z to be 0)");
     const Elem* commands = req_child(x.ctx, geometry, "commands");
     at_most_once(x.ctx, commands, {"mainlist"});
     for_children(x.ctx, commands, {"mainlist"}, [&](const Elem* k) { x.mainlist = k; });

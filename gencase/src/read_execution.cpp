@@ -3,6 +3,7 @@
 #include "case_reader.hpp"
 #include "xml_schema.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <map>
@@ -250,12 +251,95 @@ void read_collision(CaseXml& x, const Elem* k, CaseModel& m) {
     });
 }
 
+// A link's stiffness or damping: <NAME value="..."/> (default 0); the time tables and files
+// of DualSPHysics' variable springs are refused on their line.
+double link_coefficient(CaseXml& x, const Elem* link, const char* name) {
+    const Elem* k = child(link, name);
+    if (!k) return 0;
+    if (k->FirstChildElement() || has_attr(k, "file"))
+        fail(x.ctx, k, std::string("a ") + name + " varying in time (a table or a file) is not supported (expected value=\"...\")");
+    const double v = value_of(x.ctx, k);
+    if (v < 0) fail(x.ctx, k, std::string(name) + " must not be negative");
+    return v;
+}
+
+// link_hinge, link_spheric, link_linearspring, link_coulombdamping (DualSPHysics 5.4,
+// _FmtXML_Chrono.xml). idbody1 / idbody2 name chrono bodies (bodyfloating: the body;
+// bodyfixed or "domain": the fixed world); idbody2 may be left out for the world.
+void read_link(CaseXml& x, const Elem* k, const std::map<std::string, int>& ids, CaseModel& m) {
+    const std::string n = k->Name();
+    BodyLink l;
+    l.kind = n.substr(5);
+    auto end = [&](const char* attr, bool required) {
+        if (!has_attr(k, attr)) {
+            if (required) fail(x.ctx, k, std::string("missing attribute ") + attr + " (the id of a chrono body, or domain)");
+            return std::pair<std::string, int>{"domain", -1};
+        }
+        const std::string id = attr_str(k, attr);
+        if (id == "domain") return std::pair<std::string, int>{id, -1};
+        const auto it = ids.find(id);
+        if (it == ids.end()) {
+            std::string known;
+            for (const auto& [name, mk] : ids) known += (known.empty() ? "" : ", ") + name;
+            fail(x.ctx, k, std::string(attr) + " \"" + id + "\" is no chrono body (expected domain" +
+                               (known.empty() ? "" : " or one of: " + known) + ")");
+        }
+        if (it->second == -2) fail(x.ctx, k, std::string(attr) + " \"" + id + "\" is a bodymoving: Surge links floating bodies and the fixed world only");
+        const bool floating = std::any_of(x.floatings.begin(), x.floatings.end(),
+                                          [&](const FloatingDecl& f) { return f.body.mkbound == it->second; });
+        if (it->second >= 0 && !floating)
+            fail(x.ctx, k, std::string(attr) + " \"" + id + "\" (mkbound " + std::to_string(it->second) +
+                               ") is not a floating body of casedef/floatings");
+        return std::pair<std::string, int>{id, it->second};
+    };
+    const auto [id1, mk1] = end("idbody1", true);
+    const auto [id2, mk2] = end("idbody2", l.kind == "hinge" || l.kind == "linearspring" || l.kind == "coulombdamping");
+    l.mkbound1 = mk1;
+    l.mkbound2 = mk2;
+    l.name = n + " " + id1 + "-" + id2;
+    if (mk1 < 0 && mk2 < 0) fail(x.ctx, k, "both ends are fixed (expected at least one bodyfloating)");
+    if (mk1 >= 0 && mk1 == mk2) fail(x.ctx, k, "idbody1 and idbody2 are the same body");
+    const bool spring = l.kind == "linearspring" || l.kind == "coulombdamping";
+    if (spring) {
+        for_children(x.ctx, k, {"point_fb1", "point_fb2", "stiffness", "damping", "rest_length", "savevtk"},
+                     [](const Elem*) {});
+        l.point1 = req_vec3(x.ctx, req_child(x.ctx, k, "point_fb1"));
+        l.point2 = req_vec3(x.ctx, req_child(x.ctx, k, "point_fb2"));
+        if (l.kind == "linearspring") l.stiffness = link_coefficient(x, k, "stiffness");
+        l.damping = link_coefficient(x, k, "damping");
+        // Without rest_length the spring is unloaded as drawn.
+        l.rest_length = (l.point2 - l.point1).norm();
+        if (const Elem* r = child(k, "rest_length")) {
+            l.rest_length = value_of(x.ctx, r);
+            if (l.rest_length < 0) fail(x.ctx, r, "rest_length must not be negative");
+        }
+    } else {
+        for_children(x.ctx, k, {"rotpoint", "rotvector", "stiffness", "damping"}, [](const Elem*) {});
+        l.point1 = req_vec3(x.ctx, req_child(x.ctx, k, "rotpoint"));
+        if (l.kind == "hinge") {
+            const Elem* v = req_child(x.ctx, k, "rotvector");
+            l.axis = req_vec3(x.ctx, v);
+            if (l.axis.norm() == 0) fail(x.ctx, v, "rotvector is zero (expected the hinge's axis)");
+            if (m.dim == 2 && (l.axis.x() != 0 || l.axis.z() != 0))
+                fail(x.ctx, v, "a 2-D case hinges about y only (expected rotvector (0, y, 0))");
+        }
+        l.stiffness = link_coefficient(x, k, "stiffness");
+        l.damping = link_coefficient(x, k, "damping");
+    }
+    m.links.push_back(l);
+}
+
 void read_chrono(CaseXml& x, const Elem* e, CaseModel& m) {
+    std::map<std::string, int> ids;   // chrono body id -> mkbound (-1 fixed, -2 moving)
+    std::vector<const Elem*> links;
     for_children(x.ctx, e, {"savedata", "schemescale", "collisiondp", "distancedp", "collision", "bodyfixed",
-                            "bodyfloating", "bodymoving"},
+                            "bodyfloating", "bodymoving", "link_hinge", "link_spheric", "link_linearspring",
+                            "link_coulombdamping"},
                  [&](const Elem* k) {
                      const std::string n = k->Name();
-                     if (n == "distancedp" || n == "collisiondp") {
+                     if (n.rfind("link_", 0) == 0) {
+                         if (attr_bool(x.ctx, k, "active", true)) links.push_back(k);
+                     } else if (n == "distancedp" || n == "collisiondp") {
                          m.contact.distancedp = value_of(x.ctx, k);
                      } else if (n == "collision") {
                          read_collision(x, k, m);
@@ -269,8 +353,10 @@ void read_chrono(CaseXml& x, const Elem* e, CaseModel& m) {
                          const int mk = attr_int(x.ctx, k, "mkbound", 0);
                          if (mat.kfric >= 0 || mat.sfric >= 0 || mat.restitution >= 0) x.chrono_materials[mk] = mat;
                          if (n == "bodyfloating" && has_attr(k, "id")) x.chrono_names[mk] = attr_str(k, "id");
+                         if (has_attr(k, "id")) ids[attr_str(k, "id")] = n == "bodyfloating" ? mk : n == "bodyfixed" ? -1 : -2;
                      }
                  });
+    for (const Elem* k : links) read_link(x, k, ids, m);
 }
 }  // namespace
 

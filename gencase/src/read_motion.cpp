@@ -1,10 +1,12 @@
 // casedef/motion: objreal groups with their chains of segments, in DualSPHysics units
 // (angles in degrees unless anglesunits="radians"; Surge stores angular rates in deg/s and
 // deg/s^2 as DualSPHysics does, phases in rad). File motions (mvrectfile and its older
-// names mvfile, mvpredef; mvrotfile) are read here and their rows stored in the case.
+// names mvfile, mvpredef; mvrotfile; mvrotadvfile and mvpathfile, with Euler angles) are
+// read here and their rows stored in the case.
 #include "case_reader.hpp"
 #include "motion_table.hpp"
 
+#include <cctype>
 #include <cmath>
 #include <map>
 
@@ -86,9 +88,47 @@ void read_rot_file(const CaseXml& x, const Elem* s, MotionSegment& seg) {
     for (const auto& row : fm.table.values) seg.sample_ang.push_back(row[0] * to_degrees(x, s));
 }
 
+// mvrotadvfile, mvpathfile: <file> with fieldang1/2/3 (and, for mvpathfile, fieldx/y/z),
+// <center> (default the origin), <intrinsic value> (default false), <axes value> (three of
+// X, Y, Z, no two in a row the same; default XYZ), mvpathfile's <movecenter value> (default
+// true). The angles are stored in degrees.
+void read_euler_file(CaseXml& x, const Elem* s, MotionSegment& seg) {
+    const bool path = seg.kind == "mvpathfile";
+    const FileMotion fm = read_file_motion(x.ctx, s, seg.kind);
+    seg.file = attr_str(req_child(x.ctx, s, "file"), "name");
+    seg.sample_time = fm.table.time;
+    const double deg = to_degrees(x, s);
+    for (const auto& row : fm.table.values) {
+        std::size_t k = 0;
+        if (path) {
+            Vec3 p = Vec3::Zero();
+            for (int a = 0; a < 3; ++a)
+                if (fm.given[a]) p[a] = row[k++];
+            seg.sample_pos.push_back(p);
+        }
+        seg.sample_euler.push_back(Vec3(row[k], row[k + 1], row[k + 2]) * deg);
+    }
+    if (const Elem* c = child(s, "center")) seg.center = req_vec3(x.ctx, c);
+    if (const Elem* i = child(s, "intrinsic")) seg.euler_intrinsic = attr_bool(x.ctx, i, "value", false);
+    if (const Elem* a = child(s, "axes")) {
+        std::string v = attr_str(a, "value");
+        for (char& ch : v) ch = char(std::toupper(static_cast<unsigned char>(ch)));
+        const bool ok = v.size() == 3 && v.find_first_not_of("XYZ") == std::string::npos && v[0] != v[1] && v[1] != v[2];
+        if (!ok) fail(x.ctx, a, "axes must be three of X, Y, Z with no two in a row the same (XYZ, ZYX, ZYZ, ...), got \"" + v + "\"");
+        seg.euler_axes = v;
+    }
+    seg.movecenter = true;
+    if (const Elem* mc = child(s, "movecenter")) seg.movecenter = attr_bool(x.ctx, mc, "value", true);
+    for (const Vec3& e : seg.sample_euler)
+        for (int k = 0; k < 3; ++k)
+            if (seg.euler_axes[std::size_t(k)] != 'Y' && e[k] != 0) {
+                if (x.off_plane_turns.empty() || x.off_plane_turns.back() != s) x.off_plane_turns.push_back(s);
+            }
+}
+
 void no_children(const CaseXml& x, const Elem* s) { for_children(x.ctx, s, {}, [](const Elem*) {}); }
 
-MotionSegment read_segment(const CaseXml& x, const Elem* s, int& id, int& next) {
+MotionSegment read_segment(CaseXml& x, const Elem* s, int& id, int& next) {
     MotionSegment seg;
     seg.kind = s->Name();
     if (seg.kind == "mvfile" || seg.kind == "mvpredef") seg.kind = "mvrectfile";  // older names
@@ -125,9 +165,8 @@ MotionSegment read_segment(const CaseXml& x, const Elem* s, int& id, int& next) 
         seg.ampl = vec_of("ampl");
         seg.phase_prev = !child(s, "phase");
         seg.phase = vec_of("phase");
-        // Stored in radians; phase_in_deg tells what the XML said.
-        seg.phase_in_deg = !radians(x, s);
-        if (seg.phase_in_deg) seg.phase *= kPi / 180.0;
+        // Stored in radians.
+        if (!radians(x, s)) seg.phase *= kPi / 180.0;
     } else if (k == "mvrotsinu" || k == "mvcirsinu") {
         k == "mvrotsinu" ? known({"freq", "ampl", "phase", "axisp1", "axisp2"})
                          : known({"freq", "ampl", "phase", "ref", "axisp1", "axisp2"});
@@ -138,6 +177,12 @@ MotionSegment read_segment(const CaseXml& x, const Elem* s, int& id, int& next) 
     } else if (k == "mvrotfile") {
         known({"file", "axisp1", "axisp2"});
         read_rot_file(x, s, seg);
+    } else if (k == "mvrotadvfile") {
+        known({"file", "center", "intrinsic", "axes"});
+        read_euler_file(x, s, seg);
+    } else if (k == "mvpathfile") {
+        known({"file", "center", "movecenter", "intrinsic", "axes"});
+        read_euler_file(x, s, seg);
     } else {
         fail(x.ctx, s, "unsupported motion");
     }
@@ -159,7 +204,7 @@ void read_motion(CaseXml& x, const Elem* e, CaseModel& m) {
         for_children(x.ctx, o,
                      {"begin", "mvnull", "wait", "mvrect", "mvrectace", "mvrot", "mvrotace", "mvcir",
                       "mvcirace", "mvrectsinu", "mvrotsinu", "mvcirsinu", "mvrectfile", "mvfile",
-                      "mvpredef", "mvrotfile"},
+                      "mvpredef", "mvrotfile", "mvrotadvfile", "mvpathfile"},
                      [&](const Elem* s) {
                          if (std::string(s->Name()) == "begin") {
                              begin_id = attr_int(x.ctx, s, "mov", -1);

@@ -38,7 +38,10 @@ using tinyxml2::XMLElement;
 
 // What a number is. Accel (gravity, mvrectace@ace) and None keep their value under
 // Froude scaling; Text is never a number (names, keywords, flags).
-enum class Dim { Text, None, Accel, Length, Time, Velocity, AngVel, AngAccel, Freq, Mass, Inertia, Pressure, Path, Domain };
+// The links' coefficients (chrono link_*): Force (N, per metre in 2-D as masses are),
+// LinStiffness (N/m), LinDamping (N s/m), TorStiffness (N m/rad), TorDamping (N m s/rad).
+enum class Dim { Text, None, Accel, Length, Time, Velocity, AngVel, AngAccel, Freq, Mass, Inertia, Pressure, Path, Domain,
+                 Force, LinStiffness, LinDamping, TorStiffness, TorDamping };
 
 struct Attr {
     const char* name;
@@ -50,7 +53,7 @@ enum class Special {
     AutoGated,  // value scales only when auto="false" (hswl, speedsystem, ...; auto defaults to true)
     Parameter,  // execution/parameters/parameter: the dimension of value depends on key
     StlScale,   // drawfilestl: drawscale x S (added when absent)
-    DataFile,   // mvrectfile, mvrotfile: the numbers are in a data file surge scale does not rewrite
+    DataFile,   // mvrectfile, mvrotfile, mvrotadvfile, mvpathfile: the numbers are in a data file
 };
 
 struct Rule {
@@ -148,6 +151,18 @@ std::vector<Rule> motion_rules() {
     const Rule rot_file{"mvrotfile", segment_attrs(),
                         {{"file", {{"name", Dim::Text}}, {}}, vec("axisp1", Dim::Length), vec("axisp2", Dim::Length)},
                         Special::DataFile};
+    const std::vector<Attr> angle_fields = {{"name", Dim::Text},      {"fields", Dim::None},    {"fieldtime", Dim::None},
+                                            {"fieldang1", Dim::None}, {"fieldang2", Dim::None}, {"fieldang3", Dim::None}};
+    std::vector<Attr> path_fields = angle_fields;
+    for (const char* c : {"fieldx", "fieldy", "fieldz"}) path_fields.push_back({c, Dim::None});
+    const Rule euler_file{"mvrotadvfile", segment_attrs(),
+                          {{"file", angle_fields, {}}, vec("center", Dim::Length), value("intrinsic", Dim::Text),
+                           value("axes", Dim::Text)},
+                          Special::DataFile};
+    const Rule path_file{"mvpathfile", segment_attrs(),
+                         {{"file", path_fields, {}}, vec("center", Dim::Length), value("movecenter", Dim::Text),
+                          value("intrinsic", Dim::Text), value("axes", Dim::Text)},
+                         Special::DataFile};
     return {{"objreal",
              {{"ref", Dim::None}},
              {{"begin", {{"mov", Dim::None}, {"start", Dim::Time}, {"finish", Dim::Time}}, {}},
@@ -160,7 +175,7 @@ std::vector<Rule> motion_rules() {
               seg("mvrectsinu", {vec("freq", Dim::Freq), vec("ampl", Dim::Length), vec("phase", Dim::None)}),
               // ampl and phase are angles
               seg("mvrotsinu", turn(sinu, false)), seg("mvcirsinu", turn(sinu, true)),
-              file("mvrectfile"), file("mvfile"), file("mvpredef"), rot_file}}};
+              file("mvrectfile"), file("mvfile"), file("mvpredef"), rot_file, euler_file, path_file}}};
 }
 
 // casedef/initials as gencase reads them (velocity, moverandom, move, densityuniform): the
@@ -265,6 +280,9 @@ std::vector<Rule> execution_rules() {
     const std::vector<Attr> body = {{"id", Dim::Text}, {"mkbound", Dim::None}, {"modelfile", Dim::Path},
                                     {"modelnormal", Dim::Text}};
     const std::vector<Attr> domain = {{"x", Dim::Domain}, {"y", Dim::Domain}, {"z", Dim::Domain}};
+    const std::vector<Attr> link_ends = {{"idbody1", Dim::Text}, {"idbody2", Dim::Text}, {"active", Dim::Text}};
+    // savevtk draws the spring in Chrono's VTK: its radius and length are in the drawing's units.
+    const Rule savevtk{"savevtk", {}, {value("nside", Dim::None), value("radius", Dim::Length), value("length", Dim::Length)}};
     return {
         {"special",
          {},
@@ -318,7 +336,26 @@ std::vector<Rule> execution_rules() {
            {value("savedata", Dim::Time), value("schemescale", Dim::None), value("collisiondp", Dim::None),
             {"collision", {{"activate", Dim::Text}}, {value("distancedp", Dim::None), value("contactmethod", Dim::None)}},
             value("distancedp", Dim::None), material_rule("bodyfixed", body), material_rule("bodyfloating", body),
-            material_rule("bodymoving", body)}},
+            material_rule("bodymoving", body),
+            // Links: points and lengths x S; the coefficients as their units say (Dim).
+            {"link_hinge", link_ends,
+             {vec("rotpoint", Dim::Length), vec("rotvector", Dim::None), value("stiffness", Dim::TorStiffness),
+              value("damping", Dim::TorDamping)}},
+            {"link_spheric", link_ends,
+             {vec("rotpoint", Dim::Length), value("stiffness", Dim::TorStiffness), value("damping", Dim::TorDamping)}},
+            {"link_linearspring", link_ends,
+             {vec("point_fb1", Dim::Length), vec("point_fb2", Dim::Length), value("stiffness", Dim::LinStiffness),
+              value("damping", Dim::LinDamping), value("rest_length", Dim::Length), savevtk}},
+            {"link_coulombdamping", link_ends,
+             {vec("point_fb1", Dim::Length), vec("point_fb2", Dim::Length), value("damping", Dim::Force),
+              value("rest_length", Dim::Length), savevtk}},
+            // Refused by gencase, scaled all the same (a case may switch them on later).
+            {"link_pointline", link_ends,
+             {vec("slidingvector", Dim::None), vec("rotpoint", Dim::Length), vec("rotvector", Dim::None),
+              vec("rotvector2", Dim::None), value("stiffness", Dim::TorStiffness), value("damping", Dim::TorDamping)}},
+            {"link_pulley", link_ends,
+             {vec("rotpoint", Dim::Length), vec("rotvector", Dim::None), value("radius", Dim::Length),
+              value("radius2", Dim::Length)}}}},
           {"surge", {}, {}}}},
         {"parameters",
          {},
@@ -425,6 +462,11 @@ public:
             case Dim::AngAccel: return 1 / s_;
             case Dim::Mass: return std::pow(s_, dim_);        // per unit width in 2-D
             case Dim::Inertia: return std::pow(s_, dim_ + 2);  // mass x length^2
+            case Dim::Force: return std::pow(s_, dim_);        // mass x g
+            case Dim::LinStiffness: return std::pow(s_, dim_ - 1);          // force / length
+            case Dim::LinDamping: return std::pow(s_, dim_ - 1) * r;        // force x time / length
+            case Dim::TorStiffness: return std::pow(s_, dim_ + 1);          // force x length
+            case Dim::TorDamping: return std::pow(s_, dim_ + 1) * r;        // force x length x time
             default: return 1;
         }
     }
@@ -541,29 +583,34 @@ private:
         ++report_.values_scaled;
     }
 
-    // mvrectfile (mvfile, mvpredef) and mvrotfile: the rows are read by gencase's own
-    // read_file_motion (motion_table.hpp: same checks, same one-line errors), then times x sqrt(S) and
-    // positions x S (rotation angles are kept), written as "time v1 v2 ..." to
-    // NAME_scaledS.EXT in the output's folder; <file> then names that file, with fields,
-    // fieldtime and fieldx/y/z set to its columns.
+    // mvrectfile (mvfile, mvpredef), mvrotfile, mvrotadvfile and mvpathfile: the rows are read
+    // by gencase's own read_file_motion (motion_table.hpp: same checks, same one-line errors),
+    // then times x sqrt(S) and positions x S (rotation angles are kept), written as
+    // "time v1 v2 ..." to NAME_scaledS.EXT in the output's folder; <file> then names that
+    // file, with fields, fieldtime and fieldx/y/z, fieldang1/2/3 set to its columns.
     void scale_data_file(XMLElement* e) {
         const FileMotion fm = read_file_motion(xml::Ctx{file_, in_dir_.string()}, e, e->Name());
         const MotionTable& t = fm.table;
         XMLElement* f = e->FirstChildElement("file");
         const fs::path name = f->Attribute("name");
-        const bool rot = !std::strcmp(e->Name(), "mvrotfile");
+        const std::string kind = e->Name();
+        const bool rot = kind == "mvrotfile", euler = kind == "mvrotadvfile" || kind == "mvpathfile";
         const char* names[3] = {"fieldx", "fieldy", "fieldz"};
-        std::vector<const char*> comps;   // the components the file gives, in order
+        std::vector<const char*> comps;   // the columns the new file has after the time, in order
         for (int a = 0; a < 3; ++a)
             if (fm.given[a]) comps.push_back(names[a]);
-        const double tf = factor(Dim::Time), vf = rot ? 1.0 : factor(Dim::Length);
+        const std::size_t npos = comps.size();   // the first npos values are positions
+        if (euler)
+            for (const char* c : {"fieldang1", "fieldang2", "fieldang3"}) comps.push_back(c);
+        const double tf = factor(Dim::Time), lf = factor(Dim::Length);
         std::ostringstream out;
         out << "# surge scale S = " << fmt(s_) << " of " << name.generic_string() << ": time x " << fmt(tf)
-            << (rot ? ", angle kept" : ", positions x " + fmt(vf)) << "\n";
+            << (rot ? ", angle kept" : euler && npos == 0 ? ", angles kept" : ", positions x " + fmt(lf) + (euler ? ", angles kept" : ""))
+            << "\n";
         out.precision(17);
         for (std::size_t i = 0; i < t.time.size(); ++i) {
             out << t.time[i] * tf;
-            for (double v : t.values[i]) out << ' ' << v * vf;
+            for (std::size_t k = 0; k < t.values[i].size(); ++k) out << ' ' << t.values[i][k] * (!rot && k < npos ? lf : 1.0);
             out << '\n';
         }
         // One file per distinct content: two motions reading different columns of one file
@@ -585,12 +632,12 @@ private:
         }
         f->SetAttribute("name", scaled.c_str());
         if (!rot) {
-            for (const char* c : {"fieldx", "fieldy", "fieldz"}) f->DeleteAttribute(c);
+            for (const char* c : {"fieldx", "fieldy", "fieldz", "fieldang1", "fieldang2", "fieldang3"}) f->DeleteAttribute(c);
             f->SetAttribute("fields", int(comps.size() + 1));
             f->SetAttribute("fieldtime", 0);
             for (std::size_t k = 0; k < comps.size(); ++k) f->SetAttribute(comps[k], int(k + 1));
         }
-        report_.values_scaled += t.time.size() * (rot ? 1 : 1 + comps.size());
+        report_.values_scaled += t.time.size() * (rot ? 1 : 1 + npos);
     }
 
     // A relative file name is relative to the XML's folder: keep it pointing at the same file.

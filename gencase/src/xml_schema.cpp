@@ -60,11 +60,14 @@ std::vector<Rule> make_rules() {
         {"casedef/initials/densitygradient", Use::Differs, "linear along pos1 -> pos2 and extrapolated beyond them (Surge's reading: DualSPHysics does not document the outside)"},
         {"casedef/initials/densitymesh", Use::Refused, "not supported: Surge applies <velocity>, <moverandom>, <move> (fluid), <densityuniform>, <densitygradient> and <densitydepth>"},
         {"casedef/initials/rotateaxis", Use::Refused, "not supported: Surge applies <velocity>, <moverandom>, <move> (fluid), <densityuniform>, <densitygradient> and <densitydepth>"},
-        // motion: the Euler-angle file motions are not read yet
-        {"casedef/motion/objreal/mvrotadvfile", Use::Refused,
-         "not supported: Euler-angle rotations from a file; Surge reads mvrotfile (angle about one axis) and mvrectfile"},
-        {"casedef/motion/objreal/mvpathfile", Use::Refused,
-         "not supported: positions and Euler angles from a file; Surge reads mvrectfile and mvrotfile"},
+        // motion: the Euler-angle file motions, read as Surge reads DualSPHysics' definition
+        {"casedef/motion/objreal/mvrotadvfile", Use::Differs,
+         "the turn since the file's first row, R = E(a(t)) E(a(t0))^-1, about center (Surge's reading, as for mvrotfile; docs/gencase.md)"},
+        {"casedef/motion/objreal/mvpathfile", Use::Differs,
+         "the change since the file's first row: moved by P(t) - P(t0) and turned by E(a(t)) E(a(t0))^-1 (Surge's reading; docs/gencase.md)"},
+        {"casedef/motion/objreal/mvpathfile/movecenter", Use::Differs,
+         "true (Surge's default): the center travels with the path and the body turns about it; false: the body travels, "
+         "then turns about the fixed center"},
         // normals: read, each option replaced by normals from the geometry
         {"casedef/normals", Use::Differs, "read; Surge computes the mDBC normals from the drawn geometry, each option below says what it does instead"},
         {"casedef/normals/norgeometry", Use::Differs,
@@ -81,6 +84,12 @@ std::vector<Rule> make_rules() {
         {"casedef/normals/norparts", Use::Differs, normals_instead},
         // execution
         {"execution/special/chrono/savedata", Use::Ignored, "Chrono's CSV output; Surge writes out/floating.csv"},
+        {"execution/special/chrono/link_linearspring/savevtk", Use::Ignored, "Chrono's VTK of the spring; Surge writes none"},
+        {"execution/special/chrono/link_coulombdamping/savevtk", Use::Ignored, "Chrono's VTK of the damper; Surge writes none"},
+        {"execution/special/chrono/link_pointline", Use::Refused,
+         "not supported: Surge links bodies with link_hinge, link_spheric, link_linearspring and link_coulombdamping"},
+        {"execution/special/chrono/link_pulley", Use::Refused,
+         "not supported: Surge links bodies with link_hinge, link_spheric, link_linearspring and link_coulombdamping"},
         {"execution/special/chrono/schemescale", Use::Ignored, "scale of Chrono's scheme output; no effect in Surge"},
         {"execution/special/chrono/collision/contactmethod", Use::Differs,
          "0 (NSC) is Surge's rigid ODE contacts; 1 (SMC) also runs as rigid contacts, with a note"},

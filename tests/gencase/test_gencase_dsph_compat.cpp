@@ -772,6 +772,61 @@ TEST(GencaseDsphCompat, FlapAndFlapSpectrumAreRead) {
                   .find("unknown element inside <flap>"), std::string::npos);
 }
 
+// CaseChronoLinks_Def.xml: link_hinge, link_linearspring (with savevtk, ignored),
+// link_coulombdamping and link_spheric (one end only: the world) between chrono bodies named
+// by id, "domain" and a bodyfixed standing for the fixed world; a switched-off link_pulley
+// is left out. The run is tests/post/test_chrono_links_case.cpp. Each bad link is refused on
+// its line.
+TEST(GencaseDsphCompat, ChronoLinksAreRead) {
+    surge::test::TempDir d;
+    const std::string f = "CaseChronoLinks_Def.xml";
+    const auto m = gen_text(d, surge::test::read_file(case_file(f)));
+    ASSERT_EQ(m.links.size(), 4u);
+    const auto& h = m.links[0];
+    EXPECT_EQ(h.kind, "hinge");
+    EXPECT_EQ(h.name, "link_hinge flap-domain");
+    EXPECT_EQ(h.mkbound1, 51);
+    EXPECT_EQ(h.mkbound2, -1);
+    EXPECT_EQ(h.point1, surge::Vec3(0.63, 0, 0.03));
+    EXPECT_EQ(h.axis, surge::Vec3(0, 1, 0));
+    EXPECT_EQ(h.stiffness, 5);
+    EXPECT_EQ(h.damping, 0.5);
+    const auto& s = m.links[1];
+    EXPECT_EQ(s.kind, "linearspring");
+    EXPECT_EQ(s.mkbound1, -1);   // the bodyfixed "bed"
+    EXPECT_EQ(s.mkbound2, 52);
+    EXPECT_EQ(s.point2, surge::Vec3(1.4, 0, 0.3));
+    EXPECT_EQ(s.stiffness, 200);
+    EXPECT_EQ(s.damping, 2);
+    EXPECT_EQ(s.rest_length, 0.25);
+    const auto& c = m.links[2];
+    EXPECT_EQ(c.kind, "coulombdamping");
+    EXPECT_EQ(c.damping, 0.2);
+    EXPECT_NEAR(c.rest_length, 0.4, 1e-15);   // none given: the points' distance
+    const auto& b = m.links[3];
+    EXPECT_EQ(b.kind, "spheric");
+    EXPECT_EQ(b.mkbound1, 53);
+    EXPECT_EQ(b.mkbound2, -1);   // no idbody2: the world
+    EXPECT_EQ(b.damping, 0.01);
+    EXPECT_EQ(b.stiffness, 0);   // the default
+
+    auto err = [&](const std::string& from, const std::string& to) { return error_of(variant(f, {{from, to}})); };
+    std::string e = err("<link_hinge idbody1=\"flap\"", "<link_hinge idbody1=\"flop\"");
+    EXPECT_NE(e.find("<link_hinge>: idbody1 \"flop\" is no chrono body (expected domain or one of: bed, bob, buoy, flap)"),
+              std::string::npos) << e;
+    e = err("<rotvector x=\"0\" y=\"1\" z=\"0\" />\n                    <stiffness value=\"5\" />",
+            "<rotvector x=\"1\" y=\"0\" z=\"0\" />\n                    <stiffness value=\"5\" />");
+    EXPECT_NE(e.find("<rotvector>: a 2-D case hinges about y only"), std::string::npos) << e;
+    e = err("<stiffness value=\"200\" />", "<stiffness><k time=\"0\" value=\"0\" /><k time=\"5\" value=\"100\" /></stiffness>");
+    EXPECT_NE(e.find("<stiffness>: a stiffness varying in time (a table or a file) is not supported"), std::string::npos) << e;
+    e = err("<link_coulombdamping idbody1=\"buoy\" idbody2=\"domain\">", "<link_coulombdamping idbody1=\"bed\" idbody2=\"domain\">");
+    EXPECT_NE(e.find("both ends are fixed"), std::string::npos) << e;
+    e = err("<link_pulley idbody1=\"flap\" idbody2=\"buoy\" active=\"false\">", "<link_pulley idbody1=\"flap\" idbody2=\"buoy\">");
+    EXPECT_NE(e.find("<link_pulley>: not supported: Surge links bodies with link_hinge, link_spheric"), std::string::npos) << e;
+    e = err("<damping value=\"0.5\" />", "<damping value=\"-0.5\" />");
+    EXPECT_NE(e.find("damping must not be negative"), std::string::npos) << e;
+}
+
 // <initials><move> (fluid) and <densityuniform>, each with <onlypos>, on CaseInitials_Def.xml:
 // against the case without them, exactly the selected particles move by the given vector,
 // or get the given density in place of the hydrostatic one; a boundary <move> is refused.

@@ -1,6 +1,7 @@
 // Reading casedef/motion's other DualSPHysics objreal kinds (issue 16): mvrotace, mvcir,
 // mvcirace, mvrotsinu, mvcirsinu and the file motions mvrectfile (and its older names
-// mvfile, mvpredef) and mvrotfile, whose rows gencase stores in the case. Units as the
+// mvfile, mvpredef), mvrotfile, mvrotadvfile and mvpathfile, whose rows gencase stores in the
+// case. Units as the
 // XML gives them (anglesunits), velini / phase left out, and one error per bad input.
 #include "surge/core/errors.hpp"
 #include "surge/gencase/gencase.hpp"
@@ -180,26 +181,61 @@ TEST(GencaseMotion, BadMotionFilesAreOneLineErrorsNamingFileAndLine) {
     EXPECT_NE(e.find("ref"), std::string::npos) << e;
 }
 
-TEST(GencaseMotion, EulerAngleFileMotionsAreStillRefusedWithTheirReason) {
+// mvrotadvfile and mvpathfile: rows (angles in anglesunits, stored in degrees; positions in
+// m), center, intrinsic, axes and movecenter read; the 2-D tank turns about y only, so an
+// angle about x or z is refused there, as are a missing angle column and a bad sequence.
+TEST(GencaseMotion, EulerFileMotionsStoreTheirRowsAndChecks) {
     surge::test::TempDir d;
-    for (const char* k : {"mvrotadvfile", "mvpathfile"}) {
-        const std::string e = error_of(d, std::string("<") + k + R"( id="1" duration="1"><file name="a.dat" /></)" + k + ">");
-        EXPECT_NE(e.find(std::string("<") + k + ">: not supported"), std::string::npos) << e;
-    }
+    surge::test::write_file(d / "a.dat", "# t a1 a2 a3\n0 0 0 0\n1 0 0.5 0\n2 0 1.0 0\n");
+    surge::test::write_file(d / "p.dat", "0 0.1 0 0.2 0 0 0\n1 0.3 0 0.4 0 20 0\n");
+    const auto segs = segments(d, R"(
+    <mvrotadvfile id="1" duration="2" anglesunits="radians" next="2"><file name="a.dat" fields="4" fieldtime="0" fieldang1="1" fieldang2="2" fieldang3="3" />
+      <center x="0.55" y="0" z="0.55" /><intrinsic value="true" /><axes value="zyz" /></mvrotadvfile>
+    <mvpathfile id="2" duration="1"><file name="p.dat" fields="7" fieldtime="0" fieldx="1" fieldz="3" fieldang1="4" fieldang2="5" fieldang3="6" />
+      <center x="0.5" y="0" z="0.5" /><movecenter value="false" /></mvpathfile>)");
+    ASSERT_EQ(segs.size(), 2u);
+    const MotionSegment& a = segs[0];
+    EXPECT_EQ(a.kind, "mvrotadvfile");
+    EXPECT_EQ(a.sample_time, (std::vector<double>{0, 1, 2}));
+    ASSERT_EQ(a.sample_euler.size(), 3u);
+    EXPECT_NEAR(a.sample_euler[2].y(), 180 / kPi, 1e-12);   // 1 rad, stored in degrees
+    EXPECT_EQ(a.euler_axes, "ZYZ");                          // read in any case
+    EXPECT_TRUE(a.euler_intrinsic);
+    EXPECT_EQ(a.center, Vec3(0.55, 0, 0.55));
+    const MotionSegment& p = segs[1];
+    EXPECT_EQ(p.kind, "mvpathfile");
+    ASSERT_EQ(p.sample_pos.size(), 2u);
+    EXPECT_EQ(p.sample_pos[1], Vec3(0.3, 0, 0.4));   // fieldx, fieldz; y not given
+    EXPECT_EQ(p.sample_euler[1], Vec3(0, 20, 0));
+    EXPECT_EQ(p.euler_axes, "XYZ");                    // the default
+    EXPECT_FALSE(p.euler_intrinsic);
+    EXPECT_FALSE(p.movecenter);
+
+    std::string e = error_of(d, R"(<mvrotadvfile id="1" duration="1"><file name="a.dat" fields="4" fieldtime="0" fieldang1="1" fieldang3="3" /></mvrotadvfile>)");
+    EXPECT_NE(e.find("<file>: needs fieldang2"), std::string::npos) << e;
+    e = error_of(d, R"(<mvrotadvfile id="1" duration="1"><file name="a.dat" fields="4" fieldtime="0" fieldang1="1" fieldang2="2" fieldang3="3" /><axes value="XXY" /></mvrotadvfile>)");
+    EXPECT_NE(e.find("<axes>: axes must be three of X, Y, Z"), std::string::npos) << e;
+    // The same file read as angles about x: the 2-D tank refuses it, on the segment's line.
+    e = error_of(d, R"(<mvrotadvfile id="1" duration="1"><file name="a.dat" fields="4" fieldtime="0" fieldang1="2" fieldang2="1" fieldang3="3" /></mvrotadvfile>)");
+    EXPECT_NE(e.find("<mvrotadvfile>: a 2-D case turns about y only"), std::string::npos) << e;
 }
 
-TEST(GencaseMotion, CheckListsTheNewMotionsAsUsedAndTheEulerOnesAsRefused) {
+TEST(GencaseMotion, CheckListsTheFileMotionsAsUsed) {
     surge::test::TempDir d;
     surge::test::write_file(d / "m.csv", "0 0 0\n1 0.1 0.2\n");
+    surge::test::write_file(d / "p.dat", "0 0 0 0 0 0 0\n1 0.1 0 0.2 0 10 0\n");
     surge::test::write_file(d / "c_Def.xml", with_motion(R"(
     <mvcirsinu id="1" duration="1" next="2"><freq v="1" /><ampl v="10" /><ref x="1" y="0" z="1" /><axisp1 x="0" y="0" z="0" /><axisp2 x="0" y="1" z="0" /></mvcirsinu>
-    <mvrectfile id="2" duration="1"><file name="m.csv" fields="3" fieldtime="0" fieldx="1" fieldz="2" /></mvrectfile>
-    <mvpathfile id="3" duration="1"><file name="p.dat" /></mvpathfile>)"));
+    <mvrectfile id="2" duration="1" next="3"><file name="m.csv" fields="3" fieldtime="0" fieldx="1" fieldz="2" /></mvrectfile>
+    <mvpathfile id="3" duration="1"><file name="p.dat" fields="7" fieldtime="0" fieldx="1" fieldy="2" fieldz="3" fieldang1="4" fieldang2="5" fieldang3="6" /><movecenter value="true" /></mvpathfile>)"));
     const auto r = surge::test::run_surge("gencase --check '" + (d / "c_Def.xml").string() + "'");
-    EXPECT_EQ(r.exit_code, 1) << r.output;  // something is refused
+    EXPECT_EQ(r.exit_code, 0) << r.output;  // nothing is refused
     for (const char* used : {"casedef/motion/objreal/mvcirsinu/ampl@v=\"10\"", "casedef/motion/objreal/mvcirsinu/ref",
-                             "casedef/motion/objreal/mvrectfile/file@fieldz=\"2\""})
+                             "casedef/motion/objreal/mvrectfile/file@fieldz=\"2\"",
+                             "casedef/motion/objreal/mvpathfile/file@fieldang2=\"5\""})
         EXPECT_NE(r.output.find(std::string("used              ") + used), std::string::npos) << used << "\n" << r.output;
-    EXPECT_NE(r.output.find("refused           casedef/motion/objreal/mvpathfile  -- not supported"), std::string::npos)
-        << r.output;
+    EXPECT_NE(r.output.find("used differently  casedef/motion/objreal/mvpathfile  -- the change since the file's first row"),
+              std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("used differently  casedef/motion/objreal/mvpathfile/movecenter  -- true (Surge's default)"),
+              std::string::npos) << r.output;
 }

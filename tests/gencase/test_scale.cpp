@@ -173,7 +173,8 @@ const char* kHandXml = R"XML(<?xml version="1.0" encoding="UTF-8" ?>
 
 // ---- 2. the rules, attribute by attribute -------------------------------------------------
 
-enum class Kind { Same, Length, Time, Velocity, AngVel, Freq, Mass, Inertia, DomainLength, Pressure };
+enum class Kind { Same, Length, Time, Velocity, AngVel, Freq, Mass, Inertia, DomainLength, Pressure,
+                  Force, LinStiffness, LinDamping, TorStiffness, TorDamping };
 
 bool is_xyz(const std::string& a) { return a == "x" || a == "y" || a == "z"; }
 bool auto_off(const XMLElement* e) { return e->Attribute("auto", "false"); }
@@ -226,6 +227,19 @@ Kind expected_kind(const XMLElement* e, const std::string& a) {
         (el == "start" || el == "duration" || el == "waveperiod" || el == "ramptime" || el == "serieini"))
         return Kind::Time;
     if (el == "overlimit" && v) return Kind::Length;
+    // chrono links: N m/rad, N m s/rad (joints); N/m, N s/m (springs); N (Coulomb damper)
+    if ((el == "rotpoint" || el == "point_fb1" || el == "point_fb2") && is_xyz(a)) return Kind::Length;
+    if (v && (el == "rest_length" || (up == "savevtk" && (el == "radius" || el == "length")))) return Kind::Length;
+    if (v && up == "link_pulley" && (el == "radius" || el == "radius2")) return Kind::Length;
+    if (v && (up == "link_hinge" || up == "link_spheric")) {
+        if (el == "stiffness") return Kind::TorStiffness;
+        if (el == "damping") return Kind::TorDamping;
+    }
+    if (v && up == "link_linearspring") {
+        if (el == "stiffness") return Kind::LinStiffness;
+        if (el == "damping") return Kind::LinDamping;
+    }
+    if (v && up == "link_coulombdamping" && el == "damping") return Kind::Force;
     if (el == "redumax" && v) return Kind::Freq;   // a rate: dt redumax stays the same
     // times
     if (el == "parameter" && v) {
@@ -234,6 +248,7 @@ Kind expected_kind(const XMLElement* e, const std::string& a) {
         return Kind::Same;
     }
     if (el == "computedt" && v) return Kind::Time;
+    if (el == "savedata" && up == "chrono" && v) return Kind::Time;
     if (el == "computetime" && (a == "start" || a == "end")) return Kind::Time;
     if (el == "begin" && a == "start") return Kind::Time;
     if (a == "duration") return Kind::Time;
@@ -260,6 +275,11 @@ double factor(Kind k, int dim) {
         case Kind::Freq: return 1 / std::sqrt(kS);
         case Kind::Mass: return std::pow(kS, dim);
         case Kind::Inertia: return std::pow(kS, dim + 2);
+        case Kind::Force: return std::pow(kS, dim);
+        case Kind::LinStiffness: return std::pow(kS, dim - 1);
+        case Kind::LinDamping: return std::pow(kS, dim - 0.5);
+        case Kind::TorStiffness: return std::pow(kS, dim + 1);
+        case Kind::TorDamping: return std::pow(kS, dim + 1.5);
         default: return 1;
     }
 }
@@ -786,6 +806,64 @@ TEST(Scale, FileMotionsAreRewrittenScaled) {
     const auto c = scale(d / "col.xml", "4", d / "out/out3.xml");
     EXPECT_NE(c.exit_code, 0);
     EXPECT_NE(c.output.find("<file>: fieldz=5 is not a column of fields=2"), std::string::npos) << c.output;
+}
+
+// Chrono links (tests/gencase/cases/CaseChronoLinks_Def.xml, 2-D): every number obeys the
+// rules (Froude: forces per metre x S^2, so N/m x S, N s/m x S^1.5, N m/rad x S^3,
+// N m s/rad x S^3.5), and the scaled case has the same particles at S times the positions.
+TEST(Scale, ChronoLinksScaleAsTheirUnits) {
+    TempDir d;
+    const fs::path links = surge::test::source_dir() / "tests/gencase/cases/CaseChronoLinks_Def.xml";
+    const auto r = scale(links, "20", d / "links_x20.xml");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const Compared c = compare_files(links, d / "links_x20.xml", 2);
+    EXPECT_TRUE(c.tally.problems.empty()) << join(c.tally.problems);
+    for (Kind k : {Kind::Force, Kind::LinStiffness, Kind::LinDamping, Kind::TorStiffness, Kind::TorDamping})
+        EXPECT_GT(c.tally.count(k), 0) << "kind " << static_cast<int>(k) << " not met";
+    expect_same_particles_scaled(links, d / "links_x20.xml", d);
+}
+
+// mvpathfile: positions x S, times x sqrt(S), Euler angles kept, written as "time x z a1 a2
+// a3" whatever the original's column order; the center scales as a length; gencase reads
+// the result.
+TEST(Scale, EulerFileMotionsAreRewrittenScaled) {
+    TempDir d;
+    fs::create_directories(d / "out");
+    // columns: a1 a2 a3 x y z t (y not read)
+    surge::test::write_file(d / "path.dat", "0 0 0 0.1 9 0.2 0\n0 15 0 0.3 9 0.1 1\n");
+    const std::string text = hand_xml_with_motions(R"(
+                <mvpathfile id="4" duration="1"><file name="path.dat" fields="7" fieldtime="6" fieldang1="0" fieldang2="1" fieldang3="2" fieldx="3" fieldz="5" />
+                  <center x="0.1" y="0" z="0.2" /><movecenter value="false" /><axes value="XYZ" /></mvpathfile>)");
+    surge::test::write_file(d / "in.xml", text);
+    const auto r = scale(d / "in.xml", "4", d / "out/out.xml");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    tinyxml2::XMLDocument doc;
+    ASSERT_EQ(doc.LoadFile((d / "out/out.xml").string().c_str()), tinyxml2::XML_SUCCESS);
+    const XMLElement* pf = objreal_of(doc)->FirstChildElement("mvpathfile");
+    const XMLElement* f = pf->FirstChildElement("file");
+    EXPECT_STREQ(f->Attribute("name"), "path_scaled4.dat");
+    EXPECT_EQ(f->IntAttribute("fields"), 6);
+    EXPECT_EQ(f->IntAttribute("fieldtime"), 0);
+    EXPECT_EQ(f->IntAttribute("fieldx"), 1);
+    EXPECT_EQ(f->IntAttribute("fieldz"), 2);
+    EXPECT_FALSE(f->Attribute("fieldy"));
+    EXPECT_EQ(f->IntAttribute("fieldang1"), 3);
+    EXPECT_EQ(f->IntAttribute("fieldang3"), 5);
+    EXPECT_DOUBLE_EQ(pf->FirstChildElement("center")->DoubleAttribute("z"), 0.8);
+    std::ifstream in(d / "out/path_scaled4.dat");
+    std::string line;
+    std::getline(in, line);
+    EXPECT_NE(line.find("positions x 4, angles kept"), std::string::npos) << line;
+    const double want[2][6] = {{0, 0.4, 0.8, 0, 0, 0}, {2, 1.2, 0.4, 0, 15, 0}};
+    for (const auto& w : want)
+        for (double v : w) {
+            double got = -1;
+            ASSERT_TRUE(in >> got);
+            EXPECT_DOUBLE_EQ(got, v);
+        }
+    const auto g = surge::test::run_surge("gencase '" + (d / "out/out.xml").string() + "' '" + (d / "out/case").string() +
+                                          "' --quiet");
+    EXPECT_EQ(g.exit_code, 0) << g.output;
 }
 
 // Two motions reading different columns of one file get two scaled files; the same rows

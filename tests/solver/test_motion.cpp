@@ -72,7 +72,7 @@ TEST(Motion, RotationAboutAxis) {
 
 TEST(Motion, UnknownKindAndFloatingsAreClearErrors) {
     MotionGroup g;
-    g.segments = {seg("mvrotadvfile", 1, -1)};
+    g.segments = {seg("mvbogus", 1, -1)};
     EXPECT_THROW(ImposedMotion(g, {11}), RunError);
     CaseModel m = test::still_tank_2d(0.1, 0.1, 0.01, 1);
     m.floatings.push_back(FloatingBody{});

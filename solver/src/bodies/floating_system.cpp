@@ -117,6 +117,18 @@ FloatingSystem::FloatingSystem(const CaseModel& model) {
         mks_.push_back(body.mk);
         (void)index;
     }
+    // Links (execution/special/chrono link_*) between the bodies as they start.
+    for (const BodyLink& l : model.links) {
+        auto index = [&](int mkbound) {
+            if (mkbound < 0) return -1;
+            const int i = body_of_mk(absolute_mkbound(model, mkbound));
+            if (i < 0)
+                throw RunError("execution/special/chrono " + l.name + ": mkbound " + std::to_string(mkbound) +
+                               " is not a floating body");
+            return i;
+        };
+        world_->add_link(l, index(l.mkbound1), index(l.mkbound2));
+    }
     force_.assign(bodies_.size(), Vec3::Zero());
     torque_.assign(bodies_.size(), Vec3::Zero());
     begin_step();

@@ -17,6 +17,7 @@
 #include "surge/solver/bodies/rigid_world.hpp"
 
 #include "surge/core/errors.hpp"
+#include "surge/solver/bodies/link_laws.hpp"
 
 #include <ode/ode.h>
 
@@ -77,6 +78,61 @@ struct RigidWorld::Impl {
     std::vector<dJointFeedback> feedback;        // reused storage, one per contact
     std::vector<std::pair<int, int>> feedback_bodies;
     std::vector<BodyState> last;
+    struct Link {
+        BodyLink spec;
+        dBodyID b1 = nullptr, b2 = nullptr;   // b2 null: the fixed world
+        dJointID joint = nullptr;             // hinge, spheric
+        Vec3 local1{0, 0, 0}, local2{0, 0, 0};  // springs: the points in the bodies' frames (b2 null: world)
+    };
+    std::vector<Link> links;
+
+    // The link forces and torques of the present state, added to the bodies.
+    void apply_links() {
+        for (const Link& l : links) {
+            const BodyLink& s = l.spec;
+            if (s.kind == "hinge") {
+                const double tau = torsion_torque(s.stiffness, s.damping, dJointGetHingeAngle(l.joint),
+                                                  dJointGetHingeAngleRate(l.joint));
+                dJointAddHingeTorque(l.joint, tau);
+            } else if (s.kind == "spheric") {
+                // The turn of body 1 relative to body 2 since the start (both start unturned).
+                const Eigen::Matrix3d r1 = rotation_of(l.b1), r2 = l.b2 ? rotation_of(l.b2) : Eigen::Matrix3d::Identity();
+                const Eigen::AngleAxisd turn(Eigen::Matrix3d(r1 * r2.transpose()));
+                const Vec3 w = angular_velocity_of(l.b1) - (l.b2 ? angular_velocity_of(l.b2) : Vec3::Zero());
+                const Vec3 tau = torsion_torque(s.stiffness, s.damping, Vec3(turn.angle() * turn.axis()), w);
+                dBodyAddTorque(l.b1, tau.x(), tau.y(), tau.z());
+                if (l.b2) dBodyAddTorque(l.b2, -tau.x(), -tau.y(), -tau.z());
+            } else {
+                Vec3 p1, v1, p2 = l.local2, v2 = Vec3::Zero();
+                point_of(l.b1, l.local1, p1, v1);
+                if (l.b2) point_of(l.b2, l.local2, p2, v2);
+                const Vec3 d = p2 - p1;
+                const double length = d.norm();
+                if (!(length > 0)) continue;   // no direction: no force
+                const Vec3 u = d / length;
+                const double rate = (v2 - v1).dot(u);
+                const double t = s.kind == "linearspring" ? spring_tension(s.stiffness, s.damping, s.rest_length, length, rate)
+                                                          : coulomb_tension(s.damping, rate);
+                dBodyAddForceAtPos(l.b1, t * u.x(), t * u.y(), t * u.z(), p1.x(), p1.y(), p1.z());
+                if (l.b2) dBodyAddForceAtPos(l.b2, -t * u.x(), -t * u.y(), -t * u.z(), p2.x(), p2.y(), p2.z());
+            }
+        }
+    }
+    static Eigen::Matrix3d rotation_of(dBodyID b) {
+        const dReal* q = dBodyGetQuaternion(b);   // w, x, y, z
+        return Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized().toRotationMatrix();
+    }
+    static Vec3 angular_velocity_of(dBodyID b) {
+        const dReal* w = dBodyGetAngularVel(b);
+        return Vec3(w[0], w[1], w[2]);
+    }
+    static void point_of(dBodyID b, const Vec3& local, Vec3& pos, Vec3& vel) {
+        dVector3 p, v;
+        dBodyGetRelPointPos(b, local.x(), local.y(), local.z(), p);
+        dBodyGetRelPointVel(b, local.x(), local.y(), local.z(), v);
+        pos = Vec3(p[0], p[1], p[2]);
+        vel = Vec3(v[0], v[1], v[2]);
+    }
 
     dGeomID make_geom(const CollisionGeometry& g) {
         if (g.kind == CollisionGeometry::Kind::Box) {
@@ -239,6 +295,46 @@ void RigidWorld::add_fixed(const CollisionGeometry& geometry, const ContactMater
     impl_->geom_info.push_back({-1, material});
 }
 
+void RigidWorld::add_link(const BodyLink& link, int body1, int body2) {
+    Impl& w = *impl_;
+    const std::string where = "execution/special/chrono " + link.name + ": ";
+    if (body1 < 0) std::swap(body1, body2);   // the world, if any, second
+    if (body1 < 0) throw RunError(where + "both ends are fixed (expected at least one floating body)");
+    Impl::Link l;
+    l.spec = link;
+    l.b1 = w.bodies.at(std::size_t(body1));
+    l.b2 = body2 >= 0 ? w.bodies.at(std::size_t(body2)) : nullptr;
+    const Vec3& p = link.point1;
+    if (link.kind == "hinge") {
+        if (!(link.axis.norm() > 0)) throw RunError(where + "rotvector is zero");
+        const Vec3 a = link.axis.normalized();
+        l.joint = dJointCreateHinge(w.world, nullptr);
+        dJointAttach(l.joint, l.b1, l.b2);
+        dJointSetHingeAnchor(l.joint, p.x(), p.y(), p.z());
+        dJointSetHingeAxis(l.joint, a.x(), a.y(), a.z());
+    } else if (link.kind == "spheric") {
+        l.joint = dJointCreateBall(w.world, nullptr);
+        dJointAttach(l.joint, l.b1, l.b2);
+        dJointSetBallAnchor(l.joint, p.x(), p.y(), p.z());
+    } else if (link.kind == "linearspring" || link.kind == "coulombdamping") {
+        // The points as each body carries them; a point on the world stays where it is.
+        const bool swapped = link.mkbound1 < 0;   // body1 above was the link's second end
+        const Vec3 q1 = swapped ? link.point2 : link.point1, q2 = swapped ? link.point1 : link.point2;
+        dVector3 r;
+        dBodyGetPosRelPoint(l.b1, q1.x(), q1.y(), q1.z(), r);
+        l.local1 = Vec3(r[0], r[1], r[2]);
+        if (l.b2) {
+            dBodyGetPosRelPoint(l.b2, q2.x(), q2.y(), q2.z(), r);
+            l.local2 = Vec3(r[0], r[1], r[2]);
+        } else {
+            l.local2 = q2;
+        }
+    } else {
+        throw RunError(where + "unknown link kind '" + link.kind + "'");
+    }
+    w.links.push_back(l);
+}
+
 void RigidWorld::step(double dt, const std::vector<Vec3>& forces, const std::vector<Vec3>& torques) {
     Impl& w = *impl_;
     for (std::size_t i = 0; i < w.bodies.size(); ++i) {
@@ -246,6 +342,7 @@ void RigidWorld::step(double dt, const std::vector<Vec3>& forces, const std::vec
         if (i < torques.size())
             dBodyAddTorque(w.bodies[i], torques[i].x(), torques[i].y(), torques[i].z());
     }
+    w.apply_links();
     w.feedback.clear();
     w.feedback_bodies.clear();
     w.j_pending.clear();

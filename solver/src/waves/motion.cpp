@@ -1,6 +1,7 @@
 #include "surge/solver/waves/motion.hpp"
 
 #include "surge/core/errors.hpp"
+#include "surge/solver/waves/euler_angles.hpp"
 #include "surge/solver/waves/flap_driver.hpp"
 #include "surge/solver/waves/piston_driver.hpp"
 #include "surge/solver/waves/piston_regular.hpp"
@@ -8,6 +9,7 @@
 
 #include <algorithm>
 #include <iterator>
+#include <tuple>
 
 #include <cmath>
 
@@ -128,6 +130,36 @@ Sweep file_sweep(const MotionSegment& s, double tau) {
     return {ang * kDeg, rate * kDeg};
 }
 
+// mvrotadvfile, mvpathfile: the change since the file's first row, tau seconds into it (as
+// for mvrectfile and mvrotfile): the turn R = E(a(t)) E(a0)^T (euler_angles.hpp) about the
+// center C and, for mvpathfile, the travel D = P(t) - P0. Applied to the pose at the
+// segment's start as x' = R x + c, with
+//     movecenter:  c = C + D - R C     (the center travels with the path, the body turns about it)
+//     otherwise:   c = C + R (D - C)   (the body travels by D, then turns about the fixed C),
+// so R' = R R0, T' = R T0 + c; every point moves at w x (x' - c) + dc/dt.
+void euler_file_turn(RigidPose& p, const MotionSegment& s, double tau) {
+    const auto [da, rate] = since_first_row(s.sample_time, s.sample_euler, tau);
+    const Vec3 a0 = s.sample_euler.front() * kDeg, a = a0 + da * kDeg;
+    const Eigen::Matrix3d r = euler_rotation(s.euler_axes, s.euler_intrinsic, a) *
+                              euler_rotation(s.euler_axes, s.euler_intrinsic, a0).transpose();
+    const Vec3 w = euler_angular_velocity(s.euler_axes, s.euler_intrinsic, a, rate * kDeg);
+    Vec3 d = Vec3::Zero(), v = Vec3::Zero();
+    if (s.kind == "mvpathfile") std::tie(d, v) = since_first_row(s.sample_time, s.sample_pos, tau);
+    const Vec3& c0 = s.center;
+    Vec3 c, c_rate;
+    if (s.kind == "mvpathfile" && s.movecenter) {
+        c = c0 + d - r * c0;
+        c_rate = v - w.cross(r * c0);
+    } else {
+        c = c0 + r * (d - c0);
+        c_rate = w.cross(r * (d - c0)) + r * v;
+    }
+    p.rot = r * p.rot;
+    p.trans = r * p.trans + c;
+    p.ang_vel = w;
+    p.lin_vel = c_rate - w.cross(c);
+}
+
 // Advances the chain by `tau` seconds of segment `s`: the pose, its velocity at the end,
 // and the running values the next segment may start from (reset first, as DualSPHysics
 // resets them at every segment).
@@ -171,19 +203,21 @@ void apply_segment(const MotionSegment& s, double tau, Chain& ch) {
         translate(p, d, v);
     } else if (k == "mvrotfile") {
         rotate(p, s, file_sweep(s, tau));
+    } else if (k == "mvrotadvfile" || k == "mvpathfile") {
+        euler_file_turn(p, s, tau);
     }
 }
 
 // The kinds apply_segment runs, in the order the error message lists them.
 constexpr const char* kKinds[] = {"mvnull", "wait", "mvrect", "mvrectace", "mvrot", "mvrotace",
                                   "mvcir", "mvcirace", "mvrectsinu", "mvrotsinu", "mvcirsinu",
-                                  "mvrectfile", "mvrotfile"};
+                                  "mvrectfile", "mvrotfile", "mvrotadvfile", "mvpathfile"};
 
 bool known_kind(const std::string& k) {
     return std::find(std::begin(kKinds), std::end(kKinds), k) != std::end(kKinds);
 }
 
-// "mvnull, wait, ..., mvrectfile or mvrotfile"
+// "mvnull, wait, ..., mvrotadvfile or mvpathfile"
 std::string kinds_listed() {
     std::string out;
     const std::size_t n = std::size(kKinds);
@@ -196,6 +230,8 @@ bool table_ok(const MotionSegment& s) {
     const std::size_t n = s.sample_time.size();
     if (s.kind == "mvrectfile") return n >= 2 && s.sample_pos.size() == n;
     if (s.kind == "mvrotfile") return n >= 2 && s.sample_ang.size() == n;
+    if (s.kind == "mvrotadvfile") return n >= 2 && s.sample_euler.size() == n;
+    if (s.kind == "mvpathfile") return n >= 2 && s.sample_euler.size() == n && s.sample_pos.size() == n;
     return true;
 }
 

@@ -122,7 +122,7 @@ struct Domain {
 struct MotionSegment {
     std::string kind;          // "mvnull", "wait", "mvrect", "mvrectace", "mvrot", "mvrotace",
                                // "mvcir", "mvcirace", "mvrectsinu", "mvrotsinu", "mvcirsinu",
-                               // "mvrectfile", "mvrotfile"
+                               // "mvrectfile", "mvrotfile", "mvrotadvfile", "mvpathfile"
     double duration = 0;       // s; <= 0 means forever
     Vec3 velocity{0, 0, 0};    // mvrect: m/s; mvrectace: velini
     Vec3 acceleration{0, 0, 0};// mvrectace
@@ -134,14 +134,22 @@ struct MotionSegment {
     Vec3 axis_p1{0, 0, 0}, axis_p2{0, 0, 1}; // rotations and circles: the axis
     Vec3 ref{0, 0, 0};         // mvcir, mvcirace, mvcirsinu: the point carried around the axis
     Vec3 freq{0, 0, 0}, ampl{0, 0, 0}, phase{0, 0, 0}; // mvrectsinu: Hz, m, rad
-    bool phase_in_deg = false; // what the XML said (phase is stored in rad either way)
     double sinu_freq = 0, sinu_ampl = 0, sinu_phase = 0; // mvrotsinu, mvcirsinu: Hz, deg, rad
     // Sinusoids without phase: continue the previous segment's running phase (PhasePrev).
     bool phase_prev = false;
-    std::string file;                  // mvrectfile, mvrotfile: the data file as written
+    std::string file;                  // the file motions: the data file as written
     std::vector<double> sample_time;   // s, increasing
-    std::vector<Vec3> sample_pos;      // mvrectfile: m (0 in a component the file does not give)
+    std::vector<Vec3> sample_pos;      // mvrectfile, mvpathfile: m (0 in a component the file does not give)
     std::vector<double> sample_ang;    // mvrotfile: deg
+    // mvrotadvfile, mvpathfile: three Euler angles per row (deg) about the axes named by
+    // euler_axes ("XYZ", "ZYZ", ...), intrinsic (about the body's turned axes) or extrinsic
+    // (about the fixed ones), turning the body about `center`; mvpathfile's movecenter: the
+    // center travels with the path (else the body travels, then turns about the fixed center).
+    std::vector<Vec3> sample_euler;
+    std::string euler_axes = "XYZ";
+    bool euler_intrinsic = false;
+    Vec3 center{0, 0, 0};
+    bool movecenter = false;
     int next = -1;             // index in the group's list of the segment that follows (-1: end)
 };
 
@@ -292,6 +300,22 @@ struct FloatingBody {
     std::size_t particle_count = 0;
 };
 
+// execution/special/chrono/link_*: a joint or a spring between two floating bodies, or a
+// body and the fixed world (mkbound -1: DualSPHysics' "domain" or a fixed body), as Surge
+// runs them on ODE (solver/bodies/body_links.hpp).
+struct BodyLink {
+    std::string kind;                  // "hinge", "spheric", "linearspring", "coulombdamping"
+    std::string name;                  // e.g. "link_hinge box1-domain", for messages
+    int mkbound1 = -1, mkbound2 = -1;  // floating bodies' mkbound, -1: the fixed world
+    Vec3 point1{0, 0, 0};              // hinge, spheric: rotpoint; springs: point_fb1
+    Vec3 point2{0, 0, 0};              // springs: point_fb2
+    Vec3 axis{0, 0, 0};                // hinge: rotvector
+    double stiffness = 0;              // hinge, spheric: N m/rad; linearspring: N/m
+    double damping = 0;                // hinge, spheric: N m s/rad; linearspring: N s/m;
+                                       // coulombdamping: the friction force, N
+    double rest_length = 0;            // springs: m
+};
+
 // execution/special/chrono collision settings.
 struct ContactSettings {
     double distancedp = 0.5;
@@ -371,6 +395,7 @@ struct CaseModel {
     std::vector<DampingBox> damping_boxes;
     std::vector<DampingCylinder> damping_cylinders;
     std::vector<FloatingBody> floatings;
+    std::vector<BodyLink> links;
     ContactSettings contact;
     std::vector<Gauge> gauges;
     std::vector<SolidGeometry> solids;   // fixed, moving and floating boundary solids

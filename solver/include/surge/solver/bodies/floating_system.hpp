@@ -1,4 +1,5 @@
-// Floating bodies of a case (casedef/floatings, RigidAlgorithm 3) on one RigidWorld.
+// Floating bodies of a case (casedef/floatings, RigidAlgorithm 3) on one RigidWorld, with
+// the links between them (execution/special/chrono link_*, RigidWorld::add_link).
 //
 // All bodies share one ODE world so they collide with each other as well as with the
 // fixed geometry (every Fixed mk's solid, grown to its real surface). The SPH side gives

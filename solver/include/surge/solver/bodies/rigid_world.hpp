@@ -1,4 +1,5 @@
-// Rigid bodies with contact and Coulomb friction, on ODE (Open Dynamics Engine, double).
+// Rigid bodies with contact and Coulomb friction, and links (joints and springs) between
+// them, on ODE (Open Dynamics Engine, double).
 //
 // The SPH side hands each body its fluid force and torque; this world adds gravity,
 // resolves contacts against fixed geometry and between bodies, and advances the bodies.
@@ -78,6 +79,12 @@ public:
 
     int add_body(const RigidBodySpec& spec);
     void add_fixed(const CollisionGeometry& geometry, const ContactMaterial& material);
+    // A link (BodyLink: hinge, spheric, linearspring, coulombdamping) between bodies body1
+    // and body2 (-1: the fixed world), set up from the bodies' present (start) configuration:
+    // hinge and spheric as ODE joints with the torsional spring-damper of link_laws.hpp,
+    // the springs as forces between their points (link_laws.hpp), applied at every step.
+    // RunError for an unknown kind, a zero hinge axis or two ends on the world.
+    void add_link(const BodyLink& link, int body1, int body2);
 
     // Advances every body by dt under gravity, the given external (fluid) forces and torques
     // (about each centre of mass; one per body, or empty for none) and contacts.
