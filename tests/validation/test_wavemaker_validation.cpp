@@ -128,7 +128,8 @@ TEST(WavemakerValidation, FirstOrderPistonSteepWave) {
     EXPECT_LT(f.sep.coefficient, 0.10);
 }
 
-// SURGE_FLAP_WAVES_CASE=DIR: a finished run of examples/flap_waves2d.xml, the mild case's wave
+// SURGE_FLAP_WAVES_CASE=DIR: a finished run of examples/flap_waves2d.xml (69 min on 2 cores
+// shared with builds; the mild piston case, of the same size, takes ~26 min alone), the mild case's wave
 // (d = 0.148 m, T = 0.78 s, H = 0.04 m) from a flap hinged on the bed, first order: the
 // flap's transfer function (waves/paddle_transfer.hpp) sets the stroke, so the height at the
 // gauge checks it as the piston cases check Biesel's.
