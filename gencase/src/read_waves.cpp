@@ -127,11 +127,13 @@ void check_flap_hinge(CaseXml& x, const Elem* e, const FlapHinge& h, int axes, d
         fail(x.ctx, child(e, "variabledraft"), "variabledraft (the hinge's height above the bed) must be below the depth");
 }
 
-const std::vector<std::string> kFlapChildren = {"flapaxis0", "flapaxis1", "variabledraft"};
-
-std::vector<std::string> joined(std::vector<std::string> a, const std::vector<std::string>& b) {
-    a.insert(a.end(), b.begin(), b.end());
-    return a;
+// The children a paddle takes: those it shares with its twin, then the piston's direction
+// and order (hinge null) or the flap's hinge.
+std::vector<std::string> paddle_children(std::vector<std::string> common, const FlapHinge* hinge) {
+    const std::vector<std::string> own = hinge ? std::vector<std::string>{"flapaxis0", "flapaxis1", "variabledraft"}
+                                               : std::vector<std::string>{"pistondir", "waveorder"};
+    common.insert(common.end(), own.begin(), own.end());
+    return common;
 }
 
 // <piston> and <flap>: regular waves (DualSPHysics' JWavePaddles defaults: start 0, duration
@@ -143,7 +145,7 @@ PistonRegular read_regular_paddle(CaseXml& x, const Elem* e, FlapHinge* hinge, i
     int axes = 0;
     const std::vector<std::string> common = {"mkbound", "start", "duration", "depth", "waveheight", "waveperiod",
                                              "gainstroke", "phase", "ramp", "savemotion"};
-    for_children(x.ctx, e, joined(common, hinge ? kFlapChildren : std::vector<std::string>{"pistondir", "waveorder"}),
+    for_children(x.ctx, e, paddle_children(common, hinge),
                  [&](const Elem* k) {
         if (hinge && read_flap_hinge(x, k, *hinge, axes)) return;
         if (read_piston_common(x, k, p, seen)) return;
@@ -173,7 +175,7 @@ PistonSpectrum read_spectrum_paddle(CaseXml& x, const Elem* e, FlapHinge* hinge,
                                              "waveheight", "waveperiod", "gainstroke", "peakcoef", "waves", "randomseed",
                                              "serieini", "ramptime", "saveserie", "saveseriewaves", "calcserielength",
                                              "savemotion"};
-    for_children(x.ctx, e, joined(common, hinge ? kFlapChildren : std::vector<std::string>{"pistondir", "waveorder"}),
+    for_children(x.ctx, e, paddle_children(common, hinge),
                  [&](const Elem* k) {
         if (hinge && read_flap_hinge(x, k, *hinge, axes)) return;
         if (read_piston_common(x, k, p, seen)) return;

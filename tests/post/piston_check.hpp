@@ -16,8 +16,9 @@ inline std::size_t expect_pistons_moved(const post::Part& first, const post::Par
     for (std::size_t i = 0; i < first.size(); ++i)
         if (first.type[i] == ParticleType::Moving) x0[first.id[i]] = first.pos[3 * i];
     for (std::size_t i = 0; i < last.size(); ++i)
-        if (last.type[i] == ParticleType::Moving)
+        if (last.type[i] == ParticleType::Moving) {
             EXPECT_NEAR(last.pos[3 * i] - x0[last.id[i]], x, 1e-6) << "particle " << last.id[i];
+        }
     return x0.size();
 }
 

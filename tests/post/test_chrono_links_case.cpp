@@ -52,12 +52,8 @@ Vec3 carried(const Row& first, const Row& now, const Vec3& p) {
 
 TEST(ChronoLinksCase, JointsKeepTheirPointsInAShortRun) {
     test::TempDir d;
-    const auto xml = test::source_dir() / "tests/gencase/cases/CaseChronoLinks_Def.xml";
-    const auto c = d / "case";
-    auto r = test::run_surge("gencase '" + xml.string() + "' '" + c.string() + "' --quiet");
-    ASSERT_EQ(r.exit_code, 0) << r.output;
-    r = test::run_surge("run '" + c.string() + "' --tmax 0.2 --tout 0.05 --no-vtk --threads 1");
-    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const auto c = test::gencase_and_run_file(d.path(), test::source_dir() / "tests/gencase/cases/CaseChronoLinks_Def.xml",
+                                              "--tmax 0.2 --tout 0.05 --threads 1");
     const auto rows = floating_rows(c / "out/floating.csv");
     ASSERT_EQ(rows.size(), 3u);
     const auto& flap = rows.at(51);

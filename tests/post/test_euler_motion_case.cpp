@@ -34,12 +34,8 @@ Vec3 expected(const Vec3& r0, double t) {
 
 TEST(EulerMotionCase, BlockFollowsTheTwoFileMotionsInAShortRun) {
     test::TempDir d;
-    const auto xml = test::source_dir() / "tests/gencase/cases/CaseEulerMotion_Def.xml";
-    const auto c = d / "case";
-    auto r = test::run_surge("gencase '" + xml.string() + "' '" + c.string() + "' --quiet");
-    ASSERT_EQ(r.exit_code, 0) << r.output;
-    r = test::run_surge("run '" + c.string() + "' --tmax 0.25 --tout 0.25 --no-vtk --threads 1");
-    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const auto c = test::gencase_and_run_file(d.path(), test::source_dir() / "tests/gencase/cases/CaseEulerMotion_Def.xml",
+                                              "--tmax 0.25 --tout 0.25 --threads 1");
     const post::RunFolder run(c);
     ASSERT_EQ(run.part_files().size(), 2u);
     const post::Part first = run.read(0), last = run.read(1);

@@ -27,11 +27,7 @@ void expect_flap_follows(const std::vector<std::pair<std::string, std::string>>&
         xml.replace(xml.find(from), from.size(), to);
     }
     test::write_file(d / "case.xml", xml);
-    const auto c = d / "case";
-    auto r = test::run_surge("gencase '" + (d / "case.xml").string() + "' '" + c.string() + "' --quiet");
-    ASSERT_EQ(r.exit_code, 0) << r.output;
-    r = test::run_surge("run '" + c.string() + "' --tmax 0.3 --tout 0.3 --no-vtk --threads 1");
-    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const auto c = test::gencase_and_run_file(d.path(), d / "case.xml", "--tmax 0.3 --tout 0.3 --threads 1");
     const post::RunFolder run(c);
     ASSERT_EQ(run.part_files().size(), 2u);
     const post::Part first = run.read(0), last = run.read(1);

@@ -146,18 +146,26 @@ inline SolitaryResult analyse_flat_flume(const std::filesystem::path& casedir) {
     return r;
 }
 
-// gencase + run of an example into DIR/NAME; returns the case folder (fails the test on error).
-inline std::filesystem::path gencase_and_run(const std::filesystem::path& dir,
-                                             const std::string& example_xml,
-                                             const std::string& run_args) {
+// gencase + run of the case file `xml` into DIR/case; returns the case folder (fails the test
+// on error).
+inline std::filesystem::path gencase_and_run_file(const std::filesystem::path& dir,
+                                                  const std::filesystem::path& xml,
+                                                  const std::string& run_args) {
     const std::filesystem::path c = dir / "case";
-    auto r = run_surge("gencase '" + example(example_xml).string() + "' '" + c.string() + "'");
+    auto r = run_surge("gencase '" + xml.string() + "' '" + c.string() + "'");
     EXPECT_EQ(r.exit_code, 0) << r.output;
     r = run_surge("run '" + c.string() + "' --no-vtk " + run_args);
     EXPECT_EQ(r.exit_code, 0) << r.output;
     const auto tail = r.output.size() > 600 ? r.output.substr(r.output.size() - 600) : r.output;
     std::cout << tail << "\n";
     return c;
+}
+
+// The same for an example (examples/NAME).
+inline std::filesystem::path gencase_and_run(const std::filesystem::path& dir,
+                                             const std::string& example_xml,
+                                             const std::string& run_args) {
+    return gencase_and_run_file(dir, example(example_xml), run_args);
 }
 
 // The finished run named by the environment variable `env` (to analyse an existing run), or

@@ -81,6 +81,13 @@ WaveFigures analyse(const std::filesystem::path& c, const WaveCase& w) {
     return f;
 }
 
+// The issue's two figures: the height at the first gauge within 5 % of H, the reflected wave
+// below 10 % of the incident one.
+void expect_issue_targets(const WaveFigures& f) {
+    EXPECT_NEAR(f.gauge_height, kH, 0.05 * kH);
+    EXPECT_LT(f.sep.coefficient, 0.10);
+}
+
 // gencase + run of an example with one text replaced (nothing replaced when `from` is empty),
 // or the finished run named by the environment variable `env`.
 std::filesystem::path run_variant(const char* env, const test::TempDir& d, const std::string& example,
@@ -106,16 +113,14 @@ std::filesystem::path run_variant(const char* env, const test::TempDir& d, const
 TEST(WavemakerValidation, SecondOrderPistonSteepWave) {
     test::TempDir d;
     const WaveFigures f = analyse(run_variant("SURGE_REGULAR_WAVES_CASE", d, "regular_waves2d.xml", "", ""), kSteep);
-    EXPECT_NEAR(f.gauge_height, kH, 0.05 * kH);
-    EXPECT_LT(f.sep.coefficient, 0.10);
+    expect_issue_targets(f);
 }
 
 // SURGE_REGULAR_WAVES_MILD_CASE=DIR: a finished run of examples/regular_waves2d_mild.xml (~26 min).
 TEST(WavemakerValidation, SecondOrderPistonMildWave) {
     test::TempDir d;
     const WaveFigures f = analyse(run_variant("SURGE_REGULAR_WAVES_MILD_CASE", d, "regular_waves2d_mild.xml", "", ""), kMild);
-    EXPECT_NEAR(f.gauge_height, kH, 0.05 * kH);
-    EXPECT_LT(f.sep.coefficient, 0.10);
+    expect_issue_targets(f);
 }
 
 // SURGE_REGULAR_WAVES1_CASE=DIR: a finished run of regular_waves2d.xml with waveorder 1.
@@ -124,8 +129,7 @@ TEST(WavemakerValidation, FirstOrderPistonSteepWave) {
     const WaveFigures f = analyse(run_variant("SURGE_REGULAR_WAVES1_CASE", d, "regular_waves2d.xml",
                                               "<waveorder value=\"2\" />", "<waveorder value=\"1\" />"),
                                   kSteep);
-    EXPECT_NEAR(f.gauge_height, kH, 0.05 * kH);
-    EXPECT_LT(f.sep.coefficient, 0.10);
+    expect_issue_targets(f);
 }
 
 // SURGE_FLAP_WAVES_CASE=DIR: a finished run of examples/flap_waves2d.xml (69 min on 2 cores
@@ -136,8 +140,7 @@ TEST(WavemakerValidation, FirstOrderPistonSteepWave) {
 TEST(WavemakerValidation, FlapMildWave) {
     test::TempDir d;
     const WaveFigures f = analyse(run_variant("SURGE_FLAP_WAVES_CASE", d, "flap_waves2d.xml", "", ""), kMild);
-    EXPECT_NEAR(f.gauge_height, kH, 0.05 * kH);
-    EXPECT_LT(f.sep.coefficient, 0.10);
+    expect_issue_targets(f);
 }
 
 // examples/irregular_waves2d.xml: a JONSWAP sea, Hs = 0.04 m (Hs/dp = 10), Tp = 1 s, d = 0.148 m,

@@ -298,7 +298,8 @@ void RigidWorld::add_fixed(const CollisionGeometry& geometry, const ContactMater
 void RigidWorld::add_link(const BodyLink& link, int body1, int body2) {
     Impl& w = *impl_;
     const std::string where = "execution/special/chrono " + link.name + ": ";
-    if (body1 < 0) std::swap(body1, body2);   // the world, if any, second
+    const bool swapped = body1 < 0;   // the world, if any, goes second
+    if (swapped) std::swap(body1, body2);
     if (body1 < 0) throw RunError(where + "both ends are fixed (expected at least one floating body)");
     Impl::Link l;
     l.spec = link;
@@ -318,7 +319,6 @@ void RigidWorld::add_link(const BodyLink& link, int body1, int body2) {
         dJointSetBallAnchor(l.joint, p.x(), p.y(), p.z());
     } else if (link.kind == "linearspring" || link.kind == "coulombdamping") {
         // The points as each body carries them; a point on the world stays where it is.
-        const bool swapped = link.mkbound1 < 0;   // body1 above was the link's second end
         const Vec3 q1 = swapped ? link.point2 : link.point1, q2 = swapped ? link.point1 : link.point2;
         dVector3 r;
         dBodyGetPosRelPoint(l.b1, q1.x(), q1.y(), q1.z(), r);

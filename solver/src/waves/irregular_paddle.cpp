@@ -17,8 +17,7 @@ IrregularPaddle::IrregularPaddle(std::vector<WaveComponent> sea, const Irregular
     if (sea_.empty()) throw std::invalid_argument("irregular waves need at least one component");
     if (p.ramp_time < 0 || p.duration < 0 || p.serieini < 0)
         throw std::invalid_argument("ramptime, serieini and duration must not be negative");
-    if (p.shape.flap && !(p.shape.hinge_height < p.depth))
-        throw std::invalid_argument("the flap's hinge (variabledraft) must lie below the still water (< depth)");
+    check_paddle_shape(p.shape, p.depth);
     for (const WaveComponent& w : sea_) {
         const double om = 2 * kPi * w.frequency, k = dispersion_wavenumber(om, p.depth, p.gravity);
         omega_.push_back(om);

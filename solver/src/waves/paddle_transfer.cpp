@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace surge::solver {
 
@@ -18,6 +19,11 @@ double flap_transfer(double k, double depth, double hinge_height) {
 
 double paddle_transfer(const PaddleShape& shape, double k, double depth) {
     return shape.flap ? flap_transfer(k, depth, shape.hinge_height) : piston_transfer(k * depth);
+}
+
+void check_paddle_shape(const PaddleShape& shape, double depth) {
+    if (shape.flap && !(shape.hinge_height < depth))
+        throw std::invalid_argument("the flap's hinge (variabledraft) must lie below the still water (< depth)");
 }
 
 }  // namespace surge::solver

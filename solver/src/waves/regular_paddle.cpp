@@ -30,8 +30,7 @@ RegularPaddle::RegularPaddle(const RegularWaveParams& p) : p_(p) {
         throw std::invalid_argument("regular wave needs depth, waveheight, waveperiod and gravity > 0");
     if (p.order != 1 && p.order != 2) throw std::invalid_argument("waveorder must be 1 or 2");
     if (p.shape.flap && p.order != 1) throw std::invalid_argument("a flap makes first-order waves only");
-    if (p.shape.flap && !(p.shape.hinge_height < p.depth))
-        throw std::invalid_argument("the flap's hinge (variabledraft) must lie below the still water (< depth)");
+    check_paddle_shape(p.shape, p.depth);
     if (p.ramp_periods < 0 || p.duration < 0)
         throw std::invalid_argument("ramp and duration must not be negative");
     omega_ = 2 * kPi / p.period;

@@ -29,5 +29,7 @@ double piston_transfer(double kd);
 double flap_transfer(double k, double depth, double hinge_height);
 // The transfer function of `shape`.
 double paddle_transfer(const PaddleShape& shape, double k, double depth);
+// Throws std::invalid_argument for a flap whose hinge is not below the still water (< depth).
+void check_paddle_shape(const PaddleShape& shape, double depth);
 
 }  // namespace surge::solver
