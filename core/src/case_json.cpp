@@ -34,7 +34,7 @@ NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(Parameters, step_algorithm, verl
                                                 shifting, shift_coef, shift_tfs, riemann_solver, rigid_algorithm, ft_pause, ft_wall_pressure, coef_dt_min,
                                                 dt_ini, dt_min, dt_fixed, time_max, time_out,
                                                 rhop_out_min, rhop_out_max, parts_out_max,
-                                                periodic_x, periodic_y, periodic_z)
+                                                periodic_x, periodic_y, periodic_z, periodic_inc)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(Domain, min, max)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(MotionSegment, kind, duration, velocity,
                                                 acceleration, ang_velocity, ang_acceleration,

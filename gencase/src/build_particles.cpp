@@ -96,17 +96,21 @@ struct Group {
 // solid's end face. A solid drawn to the last lattice column ends dp short of the period
 // (the period is the lattice extent plus dp, set_domain): its images L − dp away close
 // that gap, so that the solid and its image share a face instead of leaving a groove
-// between their grown ends.
+// between their grown ends. With an increment (XPeriodicIncZ ...) the image one period
+// up along a is also moved by minus the increment: the point x is the point
+// x + L e_a - inc_a (a particle leaving at the upper edge comes back moved by inc_a).
 void add_periodic_images(const CaseModel& m, std::vector<ShapePtr>& solids) {
     const int periodic[3] = {m.parameters.periodic_x, m.parameters.periodic_y, m.parameters.periodic_z};
     std::vector<Vec3> shifts{Vec3::Zero()};
     for (int a = 0; a < 3; ++a) {
         if (!periodic[a]) continue;
         const double period = m.domain.max[a] - m.domain.min[a];
+        Vec3 inc = m.parameters.periodic_inc[std::size_t(a)];
+        inc[a] = 0;
         const std::size_t n = shifts.size();
         for (std::size_t i = 0; i < n; ++i)
             for (double d : {-period, period, -(period - m.dp), period - m.dp}) {
-                Vec3 t = shifts[i];
+                Vec3 t = shifts[i] - (d > 0 ? 1.0 : -1.0) * inc;
                 t[a] += d;
                 shifts.push_back(t);
             }

@@ -13,12 +13,15 @@ namespace surge::gencase {
 using namespace xml;
 
 namespace {
-// Periodic boundaries as DualSPHysics: XPeriodicIncY / XPeriodicIncZ make x periodic (the
-// value is the shift in y / z a particle takes when it crosses, which Surge supports only
-// as 0), likewise Y... and Z...; XYPeriodic, XZPeriodic, YZPeriodic make two axes periodic
-// with no shift. active="false" leaves the parameter out, as DualSPHysics does. Returns
-// false when `key` is none of them.
-bool read_periodic(CaseXml& x, const Elem* k, const std::string& key, CaseModel& m) {
+// Periodic boundaries as DualSPHysics: XPeriodicIncY / XPeriodicIncZ make x periodic, the
+// value being the increment in y / z of a particle that leaves through the upper x edge
+// and comes back through the lower one (DualSPHysics' PeriXinc; an inclined channel's bed
+// rises by it from the lower edge to the upper one), likewise Y... and Z...; XYPeriodic,
+// XZPeriodic, YZPeriodic make two axes periodic with no increment. active="false" leaves
+// the parameter out, as DualSPHysics does. A non-zero increment is kept in `incs` for
+// check_periodic_increments. Returns false when `key` is none of them.
+bool read_periodic(CaseXml& x, const Elem* k, const std::string& key, CaseModel& m,
+                   std::vector<const Elem*>& incs) {
     static const std::map<std::string, std::string> axes = {
         {"XPeriodicIncY", "x"}, {"XPeriodicIncZ", "x"}, {"YPeriodicIncX", "y"},
         {"YPeriodicIncZ", "y"}, {"ZPeriodicIncX", "z"}, {"ZPeriodicIncY", "z"},
@@ -26,16 +29,36 @@ bool read_periodic(CaseXml& x, const Elem* k, const std::string& key, CaseModel&
     const auto it = axes.find(key);
     if (it == axes.end()) return false;
     if (has_attr(k, "active") && !attr_bool(x.ctx, k, "active", true)) return true;
-    if (key.find("Inc") != std::string::npos && req_double(x.ctx, k, "value") != 0)
-        fail(x.ctx, k, "parameter " + key + ": periodic boundaries with a non-zero increment "
-                       "are not supported (only value=\"0\")");
     Parameters& p = m.parameters;
     for (char a : it->second) {
         if (a == 'y' && m.dim == 2)
             fail(x.ctx, k, "parameter " + key + ": a 2-D case cannot be periodic in y");
         (a == 'x' ? p.periodic_x : a == 'y' ? p.periodic_y : p.periodic_z) = 1;
     }
+    if (key.find("Inc") != std::string::npos) {
+        const double v = req_double(x.ctx, k, "value");
+        const int target = key.back() - 'X';
+        if (v != 0 && target == 1 && m.dim == 2)
+            fail(x.ctx, k, "parameter " + key + ": a 2-D case has no y to move along (expected value=\"0\")");
+        p.periodic_inc[std::size_t(key[0] - 'X')][target] = v;
+        if (v != 0) incs.push_back(k);
+    }
     return true;
+}
+
+// An increment along an axis that is periodic itself would make the periods a sheared
+// lattice in which wrapping depends on the order of the axes: refused, as a case needs
+// none (an inclined channel is periodic along one axis and moves along the other).
+void check_periodic_increments(CaseXml& x, const std::vector<const Elem*>& incs, const CaseModel& m) {
+    const int periodic[3] = {m.parameters.periodic_x, m.parameters.periodic_y, m.parameters.periodic_z};
+    for (const Elem* k : incs) {
+        const std::string key = attr_str(k, "key");
+        const int target = key.back() - 'X';
+        if (periodic[target])
+            fail(x.ctx, k, "parameter " + key + ": an increment along " + std::string(1, "xyz"[target]) +
+                               ", which is periodic itself, is not supported (expected value=\"0\", or " +
+                               std::string(1, "xyz"[target]) + " not periodic)");
+    }
 }
 
 void read_parameters(CaseXml& x, const Elem* e, CaseModel& m) {
@@ -43,6 +66,7 @@ void read_parameters(CaseXml& x, const Elem* e, CaseModel& m) {
     at_most_once(x.ctx, e, {"simulationdomain"});
     std::map<std::string, int> seen;   // key -> line of its first <parameter>
     const Elem* riemann = nullptr;     // the RiemannSolver parameter, checked against the others
+    std::vector<const Elem*> periodic_incs;   // the non-zero periodic increments
     for_children(x.ctx, e, {"parameter", "simulationdomain"}, [&](const Elem* k) {
         if (std::string(k->Name()) == "simulationdomain") {
             x.has_simdomain = true;
@@ -115,7 +139,7 @@ void read_parameters(CaseXml& x, const Elem* e, CaseModel& m) {
         else if (key == "RhopOutMin") p.rhop_out_min = num();
         else if (key == "RhopOutMax") p.rhop_out_max = num();
         else if (key == "PartsOutMax") p.parts_out_max = num();
-        else if (read_periodic(x, k, key, m)) return;
+        else if (read_periodic(x, k, key, m, periodic_incs)) return;
         else if (key[0] == '_' || key[0] == '#') return;
         else if (const Rule* r = rule("execution/parameters/parameter[" + key + "]"); r && r->use == Use::Ignored)
             x.warnings.push_back("parameter " + key + " is not used by Surge (" + r->note + ")");  // keys that change nothing
@@ -150,6 +174,7 @@ void read_parameters(CaseXml& x, const Elem* e, CaseModel& m) {
         if (key == "RhopOutMax") check(p.rhop_out_max > 0, "positive");
         if (key == "PartsOutMax") check(p.parts_out_max >= 0 && p.parts_out_max <= 1, "in [0, 1] (a fraction of the fluid)");
     });
+    check_periodic_increments(x, periodic_incs, m);
     // The Riemann scheme brings its own dissipation in place of these two (docs/solver.md).
     if (riemann && p.riemann_solver != 0 && p.visco_treatment == 1)
         fail(x.ctx, riemann, "parameter RiemannSolver " + std::to_string(p.riemann_solver) + " replaces the artificial viscosity: set ViscoTreatment 3 (laminar) or 2 (laminar+SPS), Visco the kinematic viscosity (expected ViscoTreatment 2 or 3, found 1)");

@@ -94,15 +94,60 @@ TEST(GencasePeriodic, TwoAxesAtOnce) {
     EXPECT_EQ(m.parameters.periodic_z, 1);
 }
 
-TEST(GencasePeriodic, RefusesNonZeroIncrementsAndYIn2D) {
+TEST(GencasePeriodic, RefusesIncrementsAlongPeriodicAxesAndYIn2D) {
     TempDir tmp;
-    const std::string inc = error_of(tmp, replaced(poiseuille_xml(), R"(key="XPeriodicIncZ" value="0")",
-                                                   R"(key="XPeriodicIncZ" value="0.001")"));
+    // Periodic in x and z, x moving along z: refused on the increment's line.
+    std::string xml = replaced(poiseuille_xml(), R"(key="XPeriodicIncZ" value="0")", R"(key="XPeriodicIncZ" value="0.001")");
+    xml = replaced(xml, R"(<parameter key="TimeMax")", R"(<parameter key="ZPeriodicIncX" value="0" /><parameter key="TimeMax")");
+    const std::string inc = error_of(tmp, xml);
     EXPECT_NE(inc.find("case.xml:"), std::string::npos) << inc;
     EXPECT_NE(inc.find("XPeriodicIncZ"), std::string::npos) << inc;
-    EXPECT_NE(inc.find("non-zero increment"), std::string::npos) << inc;
+    EXPECT_NE(inc.find("periodic itself"), std::string::npos) << inc;
     EXPECT_EQ(inc.find('\n'), std::string::npos) << inc;   // one line
+    const std::string y2d = error_of(tmp, replaced(poiseuille_xml(), R"(key="XPeriodicIncY" value="0")",
+                                                   R"(key="XPeriodicIncY" value="0.001")"));
+    EXPECT_NE(y2d.find("XPeriodicIncY"), std::string::npos) << y2d;
+    EXPECT_NE(y2d.find("has no y"), std::string::npos) << y2d;
     const std::string y = error_of(tmp, replaced(poiseuille_xml(), R"(key="XPeriodicIncZ" value="0")",
                                                  R"(key="YPeriodicIncZ" value="0")"));
     EXPECT_NE(y.find("cannot be periodic in y"), std::string::npos) << y;
+}
+
+// tests/gencase/cases/CaseInclinedPeriodic_Def.xml: a 1:10 bed periodic in x, moving 0.04 m
+// along z per period. The increment is read, the lattice repeats across the seam, and the
+// mDBC normals of the bed's top layers point normal to the bed in the end columns too: the
+// bed's periodic images are moved by the increment, so it continues across the seam (an
+// image moved by the period alone would stand 4 dp higher, its end face nearest there).
+TEST(GencasePeriodic, IncrementIsReadAndTheBedContinuesAcrossTheSeam) {
+    TempDir tmp;
+    const surge::CaseModel m = surge::gencase::generate_case(
+        (surge::test::source_dir() / "tests/gencase/cases/CaseInclinedPeriodic_Def.xml").string(), {});
+    EXPECT_EQ(m.parameters.periodic_x, 1);
+    EXPECT_EQ(m.parameters.periodic_z, 0);
+    EXPECT_EQ(m.parameters.periodic_inc[0].z(), 0.04);
+    EXPECT_EQ(m.parameters.periodic_inc[0].y(), 0.0);
+    EXPECT_NEAR(m.domain.max.x() - m.domain.min.x(), 0.4, 1e-12);   // 40 columns of 0.01
+    const auto& p = m.particles;
+    const double dp = m.dp, k = std::sqrt(1.01);
+    std::size_t fluid = 0, top = 0, end_columns = 0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        const double x = p.pos[3 * i], z = p.pos[3 * i + 2];
+        const double below = -0.1 * x + 0.0005 - z;   // depth (along z) under the bed's top face
+        if (p.type[i] == surge::ParticleType::Fluid) {
+            ++fluid;
+            continue;
+        }
+        if (below > 2 * dp) continue;   // the two layers next to the water
+        ++top;
+        end_columns += x < 0.5 * dp || x > 38.5 * dp;
+        const double nx = p.normal[3 * i], nz = p.normal[3 * i + 2];
+        const double len = std::hypot(nx, nz);
+        ASSERT_GT(len, 0.0) << "x = " << x << ", z = " << z;
+        // Along (0.1, 1)/sqrt(1.01), the bed's upward normal.
+        EXPECT_NEAR(nx / len, 0.1 / k, 1e-6) << "x = " << x << ", z = " << z;
+        EXPECT_NEAR(nz / len, 1.0 / k, 1e-6) << "x = " << x << ", z = " << z;
+    }
+    EXPECT_EQ(fluid, 400u);
+    EXPECT_EQ(top, 80u);
+    EXPECT_EQ(end_columns, 4u);
 }

@@ -1,11 +1,14 @@
 // Neighbour search on periodic grids against brute force with the minimum-image
-// distance (2-D periodic in x; 3-D periodic in x and z, and in all three axes), at the
-// sort positions and after a move past the edges as in the symplectic corrector; every
-// neighbour is found exactly once, through the row of its image. Also: wrap().
+// distance (2-D periodic in x; 3-D periodic in x and z, and in all three axes; with
+// increments, DualSPHysics' XPeriodicIncZ ..., the nearest image over the sheared
+// lattice), at the sort positions and after a move past the edges as in the symplectic
+// corrector; every neighbour is found exactly once, through the row of its image. Also:
+// wrap().
 #include "surge/solver/sph/neighbour_grid.hpp"
 
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <map>
 #include <random>
 
@@ -13,8 +16,13 @@ using namespace surge::solver;
 
 namespace {
 
+// inc[k][m]: periodic axis k's increment along axis m (zero along periodic axes).
+using Increments = double[3][3];
+const Increments kNoIncrement = {};
+
 template <int D>
-void check_periodic_search(unsigned seed, const bool (&peri)[3], double move) {
+void check_periodic_search(unsigned seed, const bool (&peri)[3], double move,
+                           const Increments& inc = kNoIncrement) {
     std::mt19937 gen(seed);
     std::uniform_real_distribution<double> u(0.0, 1.0);
     const double h = 0.037, support = 2 * h;
@@ -29,7 +37,7 @@ void check_periodic_search(unsigned seed, const bool (&peri)[3], double move) {
     NeighbourGrid<D> grid;
     grid.setup(lo, hi, support);
     for (int k = 0; k < D; ++k)
-        if (peri[k]) grid.make_periodic(k);
+        if (peri[k]) grid.make_periodic(k, inc[k]);
     std::vector<VecN<D, double>> pts(n);
     for (auto& p : pts)
         for (int k = 0; k < D; ++k) p[k] = lo[k] + u(gen) * ext[k];
@@ -53,14 +61,27 @@ void check_periodic_search(unsigned seed, const bool (&peri)[3], double move) {
         drift = std::max(drift, std::sqrt(d2));
     }
     grid.set_drift(drift);
+    // The nearest of b's images b + sum_k n_k T_k, n_k in {-1, 0, 1} on periodic axes,
+    // T_k = ext_k e_k - inc_k.
     auto min_image_r2 = [&](const VecN<D, double>& a, const VecN<D, double>& b) {
-        double r2 = 0;
-        for (int k = 0; k < D; ++k) {
-            double e = a[k] - b[k];
-            if (peri[k]) e -= ext[k] * std::round(e / ext[k]);
-            r2 += e * e;
+        double best = std::numeric_limits<double>::infinity();
+        const int combos = D == 2 ? 9 : 27;
+        for (int c = 0; c < combos; ++c) {
+            double img[D];
+            for (int m = 0; m < D; ++m) img[m] = b[m];
+            bool ok = true;
+            for (int k = 0, rest = c; k < D; ++k, rest /= 3) {
+                const int nk = rest % 3 - 1;
+                if (nk == 0) continue;
+                if (!peri[k]) ok = false;
+                for (int m = 0; m < D; ++m) img[m] += nk * (m == k ? ext[k] : -inc[k][m]);
+            }
+            if (!ok) continue;
+            double r2 = 0;
+            for (int m = 0; m < D; ++m) r2 += (a[m] - img[m]) * (a[m] - img[m]);
+            best = std::min(best, r2);
         }
-        return r2;
+        return best;
     };
     std::size_t pairs = 0, across = 0;
     for (std::size_t a = 0; a < n; ++a) {
@@ -106,6 +127,58 @@ TEST(PeriodicGrid, MatchesMinimumImageBruteForce3DPeriodicXZ) {
 }
 TEST(PeriodicGrid, MatchesMinimumImageBruteForce3DPeriodicXYZ) {
     check_periodic_search<3>(16, {true, true, true}, 0.15 * 0.037);
+}
+
+// An inclined channel's seam: periodic in x, moved along z (2-D; 3-D also along y), the
+// increment several supports long so that an image without it would find other points.
+TEST(PeriodicGrid, MatchesNearestImageBruteForceWithIncrements2D) {
+    const Increments inc = {{0, 0.19, 0}};   // solver axes of 2-D: x, z
+    check_periodic_search<2>(21, {true, false, false}, 0.0, inc);
+    check_periodic_search<2>(22, {true, false, false}, 0.15 * 0.037, inc);
+    const Increments down = {{0, -0.05, 0}};
+    check_periodic_search<2>(23, {true, false, false}, 0.15 * 0.037, down);
+}
+TEST(PeriodicGrid, MatchesNearestImageBruteForceWithIncrements3D) {
+    const Increments inc = {{0, 0.07, -0.12}};
+    check_periodic_search<3>(24, {true, false, false}, 0.15 * 0.037, inc);
+    // Periodic in x and y, each moving along z.
+    const Increments both = {{0, 0, 0.09}, {0, 0, -0.04}};
+    check_periodic_search<3>(25, {true, true, false}, 0.15 * 0.037, both);
+}
+TEST(PeriodicGrid, IncrementAlongAPeriodicAxisIsRefused) {
+    NeighbourGrid<3> grid;
+    VecN<3, double> lo, hi;
+    for (int k = 0; k < 3; ++k) lo[k] = 0, hi[k] = 1;
+    grid.setup(lo, hi, 0.1);
+    grid.make_periodic(2);
+    const double inc[3] = {0, 0, 0.3};
+    EXPECT_THROW(grid.make_periodic(0, inc), std::invalid_argument);
+}
+
+TEST(PeriodicGrid, WrapMovesAPointByTheIncrementsOfThePeriodsItCrossed) {
+    NeighbourGrid<2> grid;
+    VecN<2, double> lo, hi;
+    lo[0] = 1.0, lo[1] = 0;
+    hi[0] = 1.5, hi[1] = 1;
+    grid.setup(lo, hi, 0.1);
+    const double inc[2] = {0, 0.25};
+    grid.make_periodic(0, inc);
+    double inside[2] = {1.2, 0.4};
+    grid.wrap(inside);
+    EXPECT_EQ(inside[0], 1.2);
+    EXPECT_EQ(inside[1], 0.4);
+    double up[2] = {1.55, 0.4};   // left through the upper edge: back at the lower one, z + 0.25
+    grid.wrap(up);
+    EXPECT_NEAR(up[0], 1.05, 1e-15);
+    EXPECT_NEAR(up[1], 0.65, 1e-15);
+    double down[2] = {-0.3, 0.4};   // three periods below: z - 3 x 0.25
+    grid.wrap(down);
+    EXPECT_NEAR(down[0], 1.2, 1e-15);
+    EXPECT_NEAR(down[1], -0.35, 1e-15);
+    double edge[2] = {1.5, 0.0};   // the upper edge belongs to the next period
+    grid.wrap(edge);
+    EXPECT_EQ(edge[0], 1.0);
+    EXPECT_EQ(edge[1], 0.25);
 }
 
 TEST(PeriodicGrid, WrapBringsPositionsIntoThePeriod) {

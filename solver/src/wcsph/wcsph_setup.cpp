@@ -43,6 +43,9 @@ std::vector<int> Wcsph<D>::periodic_axes(const CaseModel& model, bool dom_ok,
         if (lo[k] < dom_lo_[k] || hi[k] >= dom_hi_[k])
             throw RunError(what + ": particles lie outside the periodic domain [" +
                            std::to_string(dom_lo_[k]) + ", " + std::to_string(dom_hi_[k]) + ")");
+        for (int b = 0; b < 3; ++b)
+            if (b != a && par.periodic_inc[std::size_t(a)][b] != 0 && flags[b])
+                throw RunError(what + ": an increment along " + "xyz"[b] + ", which is periodic too, is not supported");
         axes.push_back(k);
     }
     if (D == 2 && par.periodic_y) throw RunError("execution/parameters: a 2-D case cannot be periodic in y");
@@ -220,7 +223,11 @@ Wcsph<D>::Wcsph(const CaseModel& model) {
         hi[k] = dom_hi_[k];
     }
     grid_.setup(lo, hi, 2 * h);
-    for (int k : periodic) grid_.make_periodic(k);
+    for (int k : periodic) {
+        double inc[D];
+        for (int m = 0; m < D; ++m) inc[m] = par.periodic_inc[std::size_t(axis_of<D>(k))][axis_of<D>(m)];
+        grid_.make_periodic(k, inc);
+    }
     dt_next_ = dt_fixed_ > 0 ? dt_fixed_ : dt_ini_;
     gone_.assign(n, 0);
     sort_and_compact();
@@ -236,12 +243,14 @@ void Wcsph<D>::sort_and_compact() {
     keys_.resize(n);
 #pragma omp parallel for schedule(static) if (n > 4096)
     for (std::size_t i = 0; i < n; ++i) {
-        // Fluid that crossed a periodic edge comes back through the opposite one.
-        if (grid_.any_periodic() && p_.type[i] == ParticleType::Fluid)
-            for (int k = 0; k < D; ++k)
-                if (grid_.periodic(k)) p_.x[k][i] = grid_.wrap(p_.x[k][i], k);
+        // Fluid that crossed a periodic edge comes back through the opposite one, moved by
+        // the period's increment.
         double r[D];
         for (int k = 0; k < D; ++k) r[k] = p_.x[k][i];
+        if (grid_.any_periodic() && p_.type[i] == ParticleType::Fluid) {
+            grid_.wrap(r);
+            for (int k = 0; k < D; ++k) p_.x[k][i] = r[k];
+        }
         const std::uint32_t c = grid_.cell_of(r);
         keys_[i] = gone_[i] ? 2 * nc : (p_.type[i] == ParticleType::Fluid ? nc + c : c);
     }

@@ -106,8 +106,13 @@ struct Parameters {
     double rhop_out_max = 1300;
     double parts_out_max = 1;   // fraction of fluid allowed out before the run stops
     // Periodic axes (XPeriodicInc*, YPeriodicInc*, ZPeriodicInc*, XYPeriodic, XZPeriodic,
-    // YZPeriodic; zero increments only): the period is the domain's extent along the axis.
+    // YZPeriodic): the period is the domain's extent along the axis.
     int periodic_x = 0, periodic_y = 0, periodic_z = 0;
+    // The increments, as DualSPHysics' PeriXinc...: a particle that leaves through the
+    // upper edge of periodic axis a comes back through the lower one moved by
+    // periodic_inc[a] along the other axes (XPeriodicIncY/Z are periodic_inc[0].y()/.z()).
+    // Non-zero only along axes that are not periodic themselves (docs/design.md §3).
+    std::array<Vec3, 3> periodic_inc{Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};
 };
 
 // Axis-aligned domain the particles may occupy; outside it they are excluded.

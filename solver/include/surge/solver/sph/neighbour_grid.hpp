@@ -15,13 +15,15 @@
 // at positions reached after the sort (the symplectic corrector's). Particles outside the
 // grid are clamped into its edge cells, whose slabs extend to infinity for the search.
 //
-// Periodic axes (DualSPHysics XPeriodicInc*, YPeriodicInc*, ZPeriodicInc* with zero
-// increments; docs/design.md §3): along such an axis the grid covers exactly one period
-// [lo, lo + L), the solver wraps positions into it at every sort, and the search of a
-// point p near an edge also visits p's image p ± L. A row of cells that crosses a periodic
-// edge is split into parts, each carrying the image shift that the pair loops add to p
-// (once per row, so a pair costs nothing more); a neighbour is then found in exactly one
-// part as long as L >= 2 radius (make_periodic asks for 2.5 supports).
+// Periodic axes (DualSPHysics XPeriodicInc*, YPeriodicInc*, ZPeriodicInc*; docs/design.md
+// §3): along such an axis k the grid covers exactly one period [lo, lo + L), the solver
+// wraps positions into it at every sort, and the search of a point p near an edge also
+// visits p's image p ± T_k, T_k = L e_k - inc_k: the increment inc_k (along axes that are
+// not periodic) is how far a particle leaving through the upper edge moves along the
+// others when it comes back through the lower one (DualSPHysics' PeriXinc). A row of cells
+// that crosses a periodic edge is split into parts, each carrying the image shift that the
+// pair loops add to p (once per row, so a pair costs nothing more); a neighbour is then
+// found in exactly one part as long as L >= 2 radius (make_periodic asks for 2.5 supports).
 #pragma once
 
 #include "surge/solver/sph/vec.hpp"
@@ -34,6 +36,7 @@
 #include <cstdint>
 #include <stdexcept>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 namespace surge::solver {
@@ -65,25 +68,41 @@ public:
     }
     // Makes axis k periodic with the period hi - lo of setup(): positions must then be kept
     // in [lo, hi) at every sort (wrap()). The period must be at least 2.5 supports (two
-    // search radii with the largest drift the stencil allows).
-    void make_periodic(int k) {
+    // search radii with the largest drift the stencil allows). `inc` (D values, or none)
+    // is the increment along the other axes, which must not be periodic.
+    void make_periodic(int k, const double* inc = nullptr) {
         const double period = top_[k] - origin_[k];
         if (!(period >= 2.5 * support_))
             throw std::invalid_argument("neighbour grid: a periodic period must be at least 2.5 kernel supports");
         periodic_[k] = true;
         any_periodic_ = true;
+        for (int m = 0; m < D; ++m) inc_[k][m] = (inc && m != k) ? inc[m] : 0.0;
+        any_increment_ = false;
+        for (int a = 0; a < D; ++a)
+            for (int m = 0; m < D; ++m) {
+                if (inc_[a][m] == 0) continue;
+                if (periodic_[m])
+                    throw std::invalid_argument("neighbour grid: a periodic increment along a periodic axis");
+                any_increment_ = true;
+            }
         set_image_shifts();
     }
     bool periodic(int k) const { return periodic_[k]; }
     bool any_periodic() const { return any_periodic_; }
     double period(int k) const { return top_[k] - origin_[k]; }
     // x along periodic axis k brought into [lo, lo + L).
-    double wrap(double x, int k) const {
-        const double lo = origin_[k], len = top_[k] - lo;
-        if (x >= lo && x < lo + len) return x;
-        double w = x - len * std::floor((x - lo) / len);
-        if (w >= lo + len) w -= len;   // rounding at the upper edge
-        return w < lo ? lo : w;
+    double wrap(double x, int k) const { return wrapped(x, k).first; }
+    // The point p (D values) brought into the period along every periodic axis, moved by
+    // the increments of the periods it crossed.
+    void wrap(double* p) const {
+        for (int k = 0; k < D; ++k) {
+            if (!periodic_[k]) continue;
+            const auto [w, periods] = wrapped(p[k], k);
+            p[k] = w;
+            if (periods != 0)
+                for (int m = 0; m < D; ++m)
+                    if (m != k) p[m] += periods * inc_[k][m];
+        }
     }
     // The shift of a row's image (Stencil::image): out = p + shift, D components.
     const double* image_shift(int image) const { return shift_[image]; }
@@ -134,32 +153,9 @@ public:
             periodic_stencil_of(p, s);
             return;
         }
-        const double r = radius(), r2 = r * r;
+        const double r = radius();
         s.rows = 0;
-        auto add_row = [&](std::uint32_t row, double w2) {
-            if (w2 < 0) return;
-            if (s.rows == Stencil::kMax) throw_stencil_overflow();
-            const double w = std::sqrt(w2);
-            s.c0[s.rows] = row + std::uint32_t(coord(p[0] - w, 0));
-            s.c1[s.rows] = row + std::uint32_t(coord(p[0] + w, 0));
-            s.image[s.rows] = 0;
-            ++s.rows;
-        };
-        const int z0 = coord(p[D - 1] - r, D - 1), z1 = coord(p[D - 1] + r, D - 1);
-        for (int z = z0; z <= z1; ++z) {
-            const double gz = slab_gap(p[D - 1], z, D - 1);
-            if constexpr (D == 2) {
-                add_row(std::uint32_t(z) * std::uint32_t(n_[0]), r2 - gz * gz);
-            } else {
-                const int y0 = coord(p[1] - r, 1), y1 = coord(p[1] + r, 1);
-                for (int y = y0; y <= y1; ++y) {
-                    const double gy = slab_gap(p[1], y, 1);
-                    add_row((std::uint32_t(z) * std::uint32_t(n_[1]) + std::uint32_t(y)) *
-                                std::uint32_t(n_[0]),
-                            r2 - gz * gz - gy * gy);
-                }
-            }
-        }
+        add_rows<false>(p, 0, r, r * r, s);
     }
     // Index of the first particle of each cell of `group` (ncells + 1 entries).
     const std::uint32_t* cell_begin(int group) const {
@@ -200,7 +196,7 @@ public:
     }
 
     // Marks every cell within kReachCells cells (along each axis) of a cell that holds a
-    // particle of `group`, after a sort. A point whose cell is unmarked has no such particle
+    // particle of `group`, after a sort (not on grids with periodic increments). A point whose cell is unmarked has no such particle
     // within kReachCells cell sizes, hence none within radius() while radius() stays below
     // that: the wall particles that no fluid reaches (most of a 3-D flume's) skip their
     // search at the cost of one byte read. Exact: where the mark says "maybe", the search
@@ -217,6 +213,51 @@ public:
     bool may_reach(const VecN<D, double>& p) const { return may_reach(p.v); }
 
 private:
+    // Appends the rows of cells that meet the ball of radius r (r2 = r^2) around q, searched
+    // from image `img`. With Periodic, a row along a periodic x is kept only where its own
+    // extent meets the period (the image on the other side holds the rest).
+    template <bool Periodic>
+    [[gnu::always_inline]] inline void add_rows(const double* q, std::uint8_t img, double r, double r2,
+                                                Stencil& s) const {
+        auto add_row = [&](std::uint32_t row, double w2) {
+            if (w2 < 0) return;
+            const double w = std::sqrt(w2);
+            if constexpr (Periodic)
+                if (periodic_[0] && !(q[0] + w >= origin_[0] && q[0] - w < top_[0])) return;
+            if (s.rows == Stencil::kMax) throw_stencil_overflow();
+            s.c0[s.rows] = row + std::uint32_t(coord(q[0] - w, 0));
+            s.c1[s.rows] = row + std::uint32_t(coord(q[0] + w, 0));
+            s.image[s.rows] = img;
+            ++s.rows;
+        };
+        const int z0 = coord(q[D - 1] - r, D - 1), z1 = coord(q[D - 1] + r, D - 1);
+        for (int z = z0; z <= z1; ++z) {
+            const double gz = slab_gap(q[D - 1], z, D - 1);
+            if constexpr (D == 2) {
+                add_row(std::uint32_t(z) * std::uint32_t(n_[0]), r2 - gz * gz);
+            } else {
+                const int y0 = coord(q[1] - r, 1), y1 = coord(q[1] + r, 1);
+                for (int y = y0; y <= y1; ++y) {
+                    const double gy = slab_gap(q[1], y, 1);
+                    add_row((std::uint32_t(z) * std::uint32_t(n_[1]) + std::uint32_t(y)) * std::uint32_t(n_[0]),
+                            r2 - gz * gz - gy * gy);
+                }
+            }
+        }
+    }
+    // x brought into [lo, lo + L) along periodic axis k, and how many periods it moved
+    // down (positive: it had left through the upper edge).
+    std::pair<double, double> wrapped(double x, int k) const {
+        const double lo = origin_[k], len = top_[k] - lo;
+        if (x >= lo && x < lo + len) return {x, 0.0};
+        double periods = std::floor((x - lo) / len);
+        double w = x - len * periods;
+        if (w >= lo + len) {   // rounding at the upper edge
+            w -= len;
+            periods += 1;
+        }
+        return {w < lo ? lo : w, periods};
+    }
     [[noreturn]] static void throw_stencil_overflow() {
         throw std::logic_error("neighbour grid: search radius too large for the cell size "
                                "(drift above a quarter of the support)");
@@ -224,14 +265,18 @@ private:
     [[noreturn]] static void throw_needs_shift() {
         throw std::logic_error("neighbour grid: a search on a periodic grid must apply the row shifts");
     }
-    // shift_[image]: image = sum over axes of digit_k 3^k, digit 0 none, 1 +L_k, 2 -L_k.
+    // shift_[image]: image = sum over axes of digit_k 3^k, digit 0 none, 1 +T_k, 2 -T_k,
+    // T_k = L_k e_k - inc_k.
     static constexpr int kImages = D == 2 ? 9 : 27;
     void set_image_shifts() {
         for (int img = 0; img < kImages; ++img) {
+            for (int m = 0; m < D; ++m) shift_[img][m] = 0;
             int rest = img;
             for (int k = 0; k < D; ++k, rest /= 3) {
                 const int digit = rest % 3;
-                shift_[img][k] = digit == 0 ? 0.0 : (digit == 1 ? 1.0 : -1.0) * period(k);
+                if (digit == 0) continue;
+                const double sign = digit == 1 ? 1.0 : -1.0;
+                for (int m = 0; m < D; ++m) shift_[img][m] += sign * (m == k ? period(k) : -inc_[k][m]);
             }
         }
     }
@@ -245,55 +290,29 @@ private:
         const double lo = origin_[k], hi = top_[k];
         int m = 0;
         if (x + r >= lo && x - r < hi) digit[m++] = 0;
-        if (x - r < lo) digit[m++] = 1;     // searched from x + L
-        if (x + r >= hi) digit[m++] = 2;    // searched from x - L
+        if (x - r < lo) digit[m++] = 1;     // searched from x + T_k
+        if (x + r >= hi) digit[m++] = 2;    // searched from x - T_k
         return m;
     }
-    double shifted(double x, int k, int digit) const {
-        return digit == 0 ? x : x + (digit == 1 ? 1.0 : -1.0) * period(k);
-    }
-    // stencil_of on a grid with periodic axes: every image of p whose ball meets the
-    // period, row by row; along a periodic axis the rows stop at the period's edges.
+    // stencil_of on a grid with periodic axes: for every image q = p + shift of p whose
+    // ball meets the period along each periodic axis (an increment moves q along the
+    // others), q's rows; along a periodic x a row is kept only where its own extent meets
+    // the period, and along periodic y, z the rows stop at the period's edges.
     [[gnu::noinline]] void periodic_stencil_of(const double* p, Stencil& s) const {
         const double r = radius(), r2 = r * r;
         s.rows = 0;
         int dx[3], dy[3] = {0}, dz[3];
         const int mz = images_along(p[D - 1], r, D - 1, dz);
         const int my = D == 3 ? images_along(p[1], r, 1, dy) : 1;
-        auto add_rows = [&](std::uint32_t row, double w2, int img_yz) {
-            if (w2 < 0) return;
-            const double w = std::sqrt(w2);
-            const int mx = images_along(p[0], w, 0, dx);
-            for (int ix = 0; ix < mx; ++ix) {
-                if (s.rows == Stencil::kMax) throw_stencil_overflow();
-                const double px = shifted(p[0], 0, dx[ix]);
-                s.c0[s.rows] = row + std::uint32_t(coord(px - w, 0));
-                s.c1[s.rows] = row + std::uint32_t(coord(px + w, 0));
-                s.image[s.rows] = std::uint8_t(img_yz + dx[ix]);
-                ++s.rows;
-            }
-        };
-        for (int iz = 0; iz < mz; ++iz) {
-            const double pz = shifted(p[D - 1], D - 1, dz[iz]);
-            const int z0 = coord(pz - r, D - 1), z1 = coord(pz + r, D - 1);
-            for (int z = z0; z <= z1; ++z) {
-                const double gz = slab_gap(pz, z, D - 1);
-                if constexpr (D == 2) {
-                    add_rows(std::uint32_t(z) * std::uint32_t(n_[0]), r2 - gz * gz, 3 * dz[iz]);
-                } else {
-                    for (int iy = 0; iy < my; ++iy) {
-                        const double py = shifted(p[1], 1, dy[iy]);
-                        const int y0 = coord(py - r, 1), y1 = coord(py + r, 1);
-                        for (int y = y0; y <= y1; ++y) {
-                            const double gy = slab_gap(py, y, 1);
-                            add_rows((std::uint32_t(z) * std::uint32_t(n_[1]) + std::uint32_t(y)) *
-                                         std::uint32_t(n_[0]),
-                                     r2 - gz * gz - gy * gy, 3 * dy[iy] + 9 * dz[iz]);
-                        }
-                    }
+        const int mx = images_along(p[0], r, 0, dx);
+        for (int iz = 0; iz < mz; ++iz)
+            for (int iy = 0; iy < my; ++iy)
+                for (int ix = 0; ix < mx; ++ix) {
+                    const int img = dx[ix] + 3 * (D == 3 ? dy[iy] : dz[iz]) + (D == 3 ? 9 * dz[iz] : 0);
+                    double q[D];
+                    for (int k = 0; k < D; ++k) q[k] = p[k] + shift_[img][k];
+                    add_rows<true>(q, std::uint8_t(img), r, r2, s);
                 }
-            }
-        }
     }
     // Distance from x to the slab of cells c along axis k; the edge slabs are open.
     double slab_gap(double x, int c, int k) const {
@@ -305,7 +324,8 @@ private:
 
     VecN<D, double> origin_{}, top_{};
     bool periodic_[D] = {};
-    bool any_periodic_ = false;
+    bool any_periodic_ = false, any_increment_ = false;
+    double inc_[D][D] = {};   // inc_[k]: periodic axis k's increment along the others
     double shift_[kImages][D] = {};
     double support_ = 1, cell_ = 1, inv_cell_ = 1, drift_ = 0;
     int n_[D] = {};
@@ -321,6 +341,12 @@ private:
 // which wraps around along a periodic axis (a point near one edge is reached from the other).
 template <int D>
 void NeighbourGrid<D>::mark_reach(int group) {
+    // Across an edge with an increment, neighbouring cells are not a box's: no marking,
+    // every point may be reached (exact, only slower for the walls no fluid reaches).
+    if (any_increment_) {
+        reach_.clear();
+        return;
+    }
     const std::uint32_t* b = cell_begin(group);
     const std::int64_t nc = ncells_;
     reach_.resize(std::size_t(nc));
