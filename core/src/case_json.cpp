@@ -73,7 +73,7 @@ NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(FloatingBody, mkbound, name, mas
                                                 particle_count)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(ContactSettings::Material, mkbound, kfric, sfric,
                                                 restitution)
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(ContactSettings, distancedp, materials)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(ContactSettings, distancedp, materials, collisions)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(Gauge, kind, name, point0, point2, pointdp,
                                                 masslimit_coef, masslimit, distlimit, distlimit_coefh,
                                                 computedt, start, end, mkbound)

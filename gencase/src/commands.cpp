@@ -389,13 +389,21 @@ void cmd_drawcylinder(Env& env, const Elem* e) {
     draw_round(env, e, std::move(v), t);
 }
 
-void cmd_drawfilestl(Env& env, const Elem* e) {
+// drawfilestl and drawfileply: a closed mesh from a file, placed by its drawmove,
+// drawrotate, drawscale (scale, then rotate about x, y, z, then move) and the current
+// matrix. The STL goes through load_stl; the PLY's faces are cut into triangles first
+// (read_ply_triangles) and make a solid as a mesh made in memory does.
+void cmd_drawfile(Env& env, const Elem* e, bool ply) {
     require_pen(env, e);
     namespace fs = std::filesystem;
+    const char* what = ply ? "PLY" : "STL";
     if (!has_attr(e, "file")) fail(env.x.ctx, e, "missing attribute file");
     fs::path file = attr_str(e, "file");
     if (file.is_relative()) file = fs::path(env.x.ctx.dir) / file;
-    // Local placement: scale, then rotate about x, y, z, then move; then the current matrix.
+    // GenCase's advanced mode draws open surfaces (a bathymetry) down to a depth.
+    if (ply && attr_bool(env.x.ctx, e, "advanced", false))
+        fail(env.x.ctx, e, "PLY file '" + shown(attr_str(e, "file")) + "': advanced=\"true\" (GenCase's open-surface "
+                           "mode with <depth>) is not supported: Surge draws closed meshes (expected advanced=\"false\")");
     Transform local = Transform::Identity();
     Vec3 mv = Vec3::Zero(), ang = Vec3::Zero(), sc(1, 1, 1);
     for_children(env.x.ctx, e, {"drawmove", "drawrotate", "drawscale"}, [&](const Elem* k) {
@@ -410,20 +418,32 @@ void cmd_drawfilestl(Env& env, const Elem* e) {
     local.rotate(Eigen::AngleAxisd(ang.y() * kPi / 180, Vec3::UnitY()));
     local.rotate(Eigen::AngleAxisd(ang.x() * kPi / 180, Vec3::UnitX()));
     local.scale(sc);
-    ShapePtr s = load_stl(file.string(), env.st.t * local, env.planar(), env.x.ctx.file, e->GetLineNum());
+    const Transform placed = env.st.t * local;
+    std::vector<double> v;
+    std::vector<int> t;
+    ShapePtr s;
+    if (ply) {
+        read_ply_triangles(file.string(), placed, v, t, env.x.ctx.file, e->GetLineNum());
+        try {
+            s = make_mesh_solid(v, t, env.planar());
+        } catch (const std::invalid_argument& err) {
+            fail(env.x.ctx, e, "PLY file '" + shown(file.string()) + "': " + err.what());
+        }
+    } else {
+        s = load_stl(file.string(), placed, env.planar(), env.x.ctx.file, e->GetLineNum());
+    }
     const std::size_t count = draw(env, e, s, face_layers(env));
     add_wall_solid(env, s);
     if (env.st.pen.kind == Cell::Bound) {
-        std::vector<double> v;
-        std::vector<int> t;
-        read_stl_triangles(file.string(), env.st.t * local, v, t);
+        if (!ply) read_stl_triangles(file.string(), placed, v, t);
         record_solid_mesh(env, std::move(v), std::move(t));
         Geometry::BodyShape b;
         b.kind = "mesh";
         b.mesh_file = fs::absolute(file).string();
         env.geo.body_shapes[env.st.pen.mk] = b;
     }
-    if (count == 0) fail(env.x.ctx, e, "the STL solid draws no particle (is it inside pointmin..pointmax?)");
+    if (count == 0)
+        fail(env.x.ctx, e, std::string("the ") + what + " solid draws no particle (is it inside pointmin..pointmax?)");
 }
 
 // Void water left behind by a fill: regions of the fill box that no wall or solid encloses
@@ -517,7 +537,7 @@ void run_commands(CaseXml& x, const CaseModel& m, double h, Lattice& lat, Geomet
     Env env{x, m, lat, geo, State{}, default_layers(h, m.dp), {}};
     for_children(x.ctx, x.mainlist,
                  {"setdrawmode", "setshapemode", "setmkfluid", "setmkbound", "setmkvoid", "drawbox",
-                  "drawprism", "drawbeach", "drawfilestl", "drawsphere", "drawcylinder", "fillbox", "matrixreset", "matrixsave",
+                  "drawprism", "drawbeach", "drawfilestl", "drawfileply", "drawsphere", "drawcylinder", "fillbox", "matrixreset", "matrixsave",
                   "matrixload", "move", "rotate", "scale", "shapeout"},
                  [&](const Elem* e) {
                      const std::string n = e->Name();
@@ -532,7 +552,8 @@ void run_commands(CaseXml& x, const CaseModel& m, double h, Lattice& lat, Geomet
                      else if (n == "drawbox") cmd_drawbox(env, e);
                      else if (n == "drawprism") cmd_drawprism(env, e);
                      else if (n == "drawbeach") cmd_drawbeach(env, e);
-                     else if (n == "drawfilestl") cmd_drawfilestl(env, e);
+                     else if (n == "drawfilestl") cmd_drawfile(env, e, false);
+                     else if (n == "drawfileply") cmd_drawfile(env, e, true);
                      else if (n == "drawsphere") cmd_drawsphere(env, e);
                      else if (n == "drawcylinder") cmd_drawcylinder(env, e);
                      else if (n == "fillbox") cmd_fillbox(env, e);

@@ -257,11 +257,16 @@ void read_gauges(CaseXml& x, const Elem* e, CaseModel& m) {
 // <collision activate> (DualSPHysics 5.4, _FmtXML_Chrono.xml): the contacts between
 // bodies. Surge's contacts are ODE's rigid ones, Chrono's NSC (contactmethod 0, the
 // default); SMC (1, elastic contacts from Young's modulus) runs as rigid contacts, with a
-// note. Contacts cannot be switched off in Surge: activate="false" is refused.
+// note. activate="false" switches every contact off, as Chrono's collisions off do: the
+// bodies then feel the fluid alone and pass through walls and each other.
 void read_collision(CaseXml& x, const Elem* k, CaseModel& m) {
-    if (!attr_bool(x.ctx, k, "activate", true))
-        fail(x.ctx, k, "collision activate=\"false\" (bodies without contacts) is not supported: Surge always "
-                       "computes body contacts (expected activate=\"true\", or remove the element)");
+    m.contact.collisions = attr_bool(x.ctx, k, "activate", true);
+    if (!m.contact.collisions) {
+        x.notes.push_back("chrono collision activate=\"false\" (line " + std::to_string(k->GetLineNum()) +
+                          "): floating bodies have no contacts; they move with the fluid alone and pass "
+                          "through walls and each other");
+        return;
+    }
     for_children(x.ctx, k, {"distancedp", "contactmethod"}, [&](const Elem* c) {
         if (std::string(c->Name()) == "distancedp") {
             m.contact.distancedp = value_of(x.ctx, c);

@@ -118,6 +118,10 @@ std::vector<Rule> mainlist_rules() {
           // drawscale multiplies the mesh's own coordinates (file units): x S.
           vec("drawscale", Dim::Length)},
          Special::StlScale},
+        {"drawfileply", {{"file", Dim::Path}},
+         {vec("drawmove", Dim::Length), {"drawrotate", {{"angx", Dim::None}, {"angy", Dim::None}, {"angz", Dim::None}}, {}},
+          vec("drawscale", Dim::Length)},
+         Special::StlScale},
         {"fillbox", xyz(Dim::Length),
          {{"modefill", {}, {}, Special::None, true}, point, vec("size", Dim::Length), vec("endpoint", Dim::Length)}},
         {"matrixreset", {}, {}},

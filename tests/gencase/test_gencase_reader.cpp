@@ -411,7 +411,7 @@ TEST(GencaseReader, MaxZGauge) {
 
 // <chrono><collision> as DualSPHysics 5.4 writes it: distancedp read (into the contact
 // settings), contactmethod 0 used, 1 run as rigid contacts with a note, activate="false"
-// refused on its line.
+// switches the contacts off with a note naming its line.
 TEST(GencaseReader, ChronoCollision) {
     surge::test::TempDir d;
     const auto m = gen(d, tank("", R"(<special><chrono><collision activate="true">
@@ -425,8 +425,18 @@ TEST(GencaseReader, ChronoCollision) {
     bool noted = false;
     for (const auto& n : st.notes) noted = noted || n.find("contactmethod 1 (SMC") != std::string::npos;
     EXPECT_TRUE(noted);
+    EXPECT_TRUE(m.contact.collisions);
+    surge::test::TempDir d2;
+    surge::test::write_file(d2 / "c.xml", tank("", R"(<special><chrono><collision activate="false" /></chrono></special>)"));
+    surge::gencase::GenStats st2;
+    const auto off = surge::gencase::generate_case((d2 / "c.xml").string(), {}, &st2);
+    EXPECT_FALSE(off.contact.collisions);
+    bool noted_off = false;
+    for (const auto& n : st2.notes)
+        noted_off = noted_off || (n.find("collision activate=\"false\" (line ") != std::string::npos &&
+                                  n.find("no contacts") != std::string::npos);
+    EXPECT_TRUE(noted_off);
     const std::vector<std::pair<std::string, std::string>> bad = {
-        {R"(<collision activate="false" />)", "collision activate=\"false\" (bodies without contacts) is not supported"},
         {R"(<collision><contactmethod value="2" /></collision>)", "contactmethod must be 0 (NSC) or 1 (SMC)"}};
     expect_refused("", "<special><chrono>", "</chrono></special>", bad);
 }

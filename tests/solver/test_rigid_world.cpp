@@ -103,6 +103,40 @@ TEST(RigidWorld, FrictionCoefficientAndCombination) {
     EXPECT_DOUBLE_EQ(friction_coefficient(a, 1.0, 1e-3), 0.6);
 }
 
+// Contacts switched off (chrono collision activate="false"): a box dropped onto a fixed
+// slab falls through it on the free-fall track of the integrator, x_n = g dt^2 n (n + 1)/2;
+// with contacts it comes to rest on the slab's top.
+TEST(RigidWorld, WithoutContactsABodyFallsThroughTheBed) {
+    for (bool collide : {true, false}) {
+        ContactSettingsOde cs;
+        cs.collide = collide;
+        RigidWorld w(Vec3(0, 0, -kG), cs);
+        CollisionGeometry bed;
+        bed.kind = CollisionGeometry::Kind::Box;
+        bed.size = Vec3(2, 2, 0.2);
+        bed.center = Vec3(0, 0, -0.1);   // top at z = 0
+        w.add_fixed(bed, ContactMaterial{});
+        RigidBodySpec s;
+        s.mass = 1;
+        s.inertia = Eigen::Matrix3d::Identity() * 0.1;
+        s.center = Vec3(0, 0, 0.06);
+        s.shape.kind = CollisionGeometry::Kind::Box;
+        s.shape.size = Vec3(0.1, 0.1, 0.1);
+        s.shape.center = s.center;
+        const int b = w.add_body(s);
+        const int n = 400;   // 0.4 s: 0.78 m of free fall
+        for (int i = 0; i < n; ++i) w.step(1e-3, {}, {});
+        const BodyState st = w.state(b);
+        if (collide) {
+            EXPECT_NEAR(st.center.z(), 0.05, 2e-3);          // resting on the top (ODE's overlap and ERP)
+            EXPECT_NEAR(st.contact_force.z(), kG, 0.05 * kG);   // at rest the contact carries the weight
+        } else {
+            EXPECT_NEAR(st.center.z(), 0.06 - kG * 1e-6 * n * (n + 1) / 2, 1e-12);
+            EXPECT_EQ(st.contact_force.norm(), 0.0);
+        }
+    }
+}
+
 TEST(RigidWorld, FreeFallAndStateRoundTrip) {
     ContactSettingsOde cs;
     RigidWorld w(Vec3(0, 0, -kG), cs);

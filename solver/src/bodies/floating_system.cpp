@@ -33,6 +33,7 @@ ContactSettingsOde contact_settings_of(const CaseModel& model) {
     ContactSettingsOde s;
     // execution/special/chrono distancedp: overlap allowed before contacts push back.
     s.allowed_overlap = model.contact.distancedp * model.dp;
+    s.collide = model.contact.collisions;
     return s;
 }
 

@@ -347,7 +347,7 @@ void RigidWorld::step(double dt, const std::vector<Vec3>& forces, const std::vec
     w.feedback_bodies.clear();
     w.j_pending.clear();
     w.feedback.reserve(64);
-    dSpaceCollide(w.space, &w, &Impl::near_callback);
+    if (w.settings.collide) dSpaceCollide(w.space, &w, &Impl::near_callback);
     // Feedback storage is stable only once all contacts exist (the vector may grow above).
     for (std::size_t k = 0; k < w.j_pending.size(); ++k) dJointSetFeedback(w.j_pending[k], &w.feedback[k]);
     if (dWorldStep(w.world, dt) == 0) throw RunError("rigid bodies: ODE step failed (out of memory)");

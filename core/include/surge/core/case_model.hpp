@@ -324,6 +324,9 @@ struct BodyLink {
 // execution/special/chrono collision settings.
 struct ContactSettings {
     double distancedp = 0.5;
+    // execution/special/chrono <collision activate>: false, the bodies have no contacts at
+    // all (they pass through walls and each other, moved by the fluid alone).
+    bool collisions = true;
     // Friction of fixed geometry by mkbound (Kfric etc.), -1 when not given.
     struct Material {
         int mkbound = 0;

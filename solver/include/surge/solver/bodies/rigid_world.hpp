@@ -59,6 +59,7 @@ struct ContactSettingsOde {
     double cfm = 1e-9;            // contact compliance (near rigid)
     double stick_speed = 1e-3;    // m/s below which the static coefficient applies
     int max_contacts = 16;        // per geometry pair
+    bool collide = true;          // false: no contacts at all (chrono collision activate="false")
 };
 
 struct BodyState {
