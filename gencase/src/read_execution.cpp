@@ -46,6 +46,25 @@ bool read_periodic(CaseXml& x, const Elem* k, const std::string& key, CaseModel&
     return true;
 }
 
+// RigidAlgorithm as DualSPHysics 5.4 (FTRIGID_*): 0 collision-free (the bodies feel the
+// fluid alone), 1 collisions through the SPH forces of the boundary particles, 2 DEM, 3
+// Chrono. Surge's contacts are ODE's rigid ones (Chrono's kind): 0 switches them off as
+// <collision activate="false" /> does; 1 and 2 run as 3, with a note when there are bodies.
+void read_rigid_algorithm(CaseXml& x, const Elem* k, CaseModel& m) {
+    if (!k) return;
+    const int a = m.parameters.rigid_algorithm;
+    if (a == 0) m.contact.collisions = false;
+    if (x.floatings.empty()) return;
+    const std::string where = "parameter RigidAlgorithm " + std::to_string(a) + " (line " + std::to_string(k->GetLineNum()) + ")";
+    if (a == 0) {
+        x.notes.push_back(where + ": collision-free, as DualSPHysics: floating bodies have no contacts; they move "
+                                  "with the fluid alone and pass through walls and each other");
+    } else if (a == 1 || a == 2) {
+        x.notes.push_back(where + (a == 1 ? " (collisions through SPH boundary forces)" : " (DEM)") +
+                          ": Surge's floating bodies collide through ODE's rigid contacts, as with Chrono (3)");
+    }
+}
+
 // An increment along an axis that is periodic itself would make the periods a sheared
 // lattice in which wrapping depends on the order of the axes: refused, as a case needs
 // none (an inclined channel is periodic along one axis and moves along the other).
@@ -67,6 +86,7 @@ void read_parameters(CaseXml& x, const Elem* e, CaseModel& m) {
     std::map<std::string, int> seen;   // key -> line of its first <parameter>
     const Elem* riemann = nullptr;     // the RiemannSolver parameter, checked against the others
     std::vector<const Elem*> periodic_incs;   // the non-zero periodic increments
+    const Elem* rigid = nullptr;       // the RigidAlgorithm parameter
     for_children(x.ctx, e, {"parameter", "simulationdomain"}, [&](const Elem* k) {
         if (std::string(k->Name()) == "simulationdomain") {
             x.has_simdomain = true;
@@ -127,7 +147,7 @@ void read_parameters(CaseXml& x, const Elem* e, CaseModel& m) {
         else if (key == "ShiftCoef") p.shift_coef = num();
         else if (key == "ShiftTFS") p.shift_tfs = num();
         else if (key == "RiemannSolver") { p.riemann_solver = integer(); riemann = k; }
-        else if (key == "RigidAlgorithm") p.rigid_algorithm = integer();
+        else if (key == "RigidAlgorithm") { p.rigid_algorithm = integer(); rigid = k; }
         else if (key == "FtPause") p.ft_pause = num();
         else if (key == "FtWallPressure") p.ft_wall_pressure = integer();
         else if (key == "CoefDtMin") p.coef_dt_min = num();
@@ -159,6 +179,9 @@ void read_parameters(CaseXml& x, const Elem* e, CaseModel& m) {
             check(p.shift_tfs >= 0 && p.shift_tfs < m.dim,
                   m.dim == 2 ? "in [0, 2): 0 for no free-surface treatment, typically 1.5 in 2-D"
                              : "in [0, 3): 0 for no free-surface treatment, typically 2.75 in 3-D");
+        if (key == "RigidAlgorithm")
+            check(p.rigid_algorithm >= 0 && p.rigid_algorithm <= 3,
+                  "0 (collision-free), 1 (SPH collisions), 2 (DEM) or 3 (Chrono)");
         if (key == "RiemannSolver") check(p.riemann_solver >= 0 && p.riemann_solver <= 2, "0 (off), 1 (Riemann momentum dissipation of Zhang, Hu & Adams 2017) or 2 (also their density dissipation)");
         if (key == "FtWallPressure") check(p.ft_wall_pressure == 0 || p.ft_wall_pressure == 1, "0 (fluid pressure only) or 1 (water pressure where a body meets a wall)");
         if (key == "Boundary") check(p.boundary == 1 || p.boundary == 2, "1 (DBC) or 2 (mDBC)");
@@ -175,6 +198,7 @@ void read_parameters(CaseXml& x, const Elem* e, CaseModel& m) {
         if (key == "PartsOutMax") check(p.parts_out_max >= 0 && p.parts_out_max <= 1, "in [0, 1] (a fraction of the fluid)");
     });
     check_periodic_increments(x, periodic_incs, m);
+    read_rigid_algorithm(x, rigid, m);
     // The Riemann scheme brings its own dissipation in place of these two (docs/solver.md).
     if (riemann && p.riemann_solver != 0 && p.visco_treatment == 1)
         fail(x.ctx, riemann, "parameter RiemannSolver " + std::to_string(p.riemann_solver) + " replaces the artificial viscosity: set ViscoTreatment 3 (laminar) or 2 (laminar+SPS), Visco the kinematic viscosity (expected ViscoTreatment 2 or 3, found 1)");
@@ -260,8 +284,10 @@ void read_gauges(CaseXml& x, const Elem* e, CaseModel& m) {
 // note. activate="false" switches every contact off, as Chrono's collisions off do: the
 // bodies then feel the fluid alone and pass through walls and each other.
 void read_collision(CaseXml& x, const Elem* k, CaseModel& m) {
-    m.contact.collisions = attr_bool(x.ctx, k, "activate", true);
-    if (!m.contact.collisions) {
+    // Either switch turns the contacts off (RigidAlgorithm 0 may come before or after).
+    const bool activate = attr_bool(x.ctx, k, "activate", true);
+    m.contact.collisions = m.contact.collisions && activate;
+    if (!activate) {
         x.notes.push_back("chrono collision activate=\"false\" (line " + std::to_string(k->GetLineNum()) +
                           "): floating bodies have no contacts; they move with the fluid alone and pass "
                           "through walls and each other");

@@ -441,6 +441,41 @@ TEST(GencaseReader, ChronoCollision) {
     expect_refused("", "<special><chrono>", "</chrono></special>", bad);
 }
 
+// RigidAlgorithm as DualSPHysics 5.4's FTRIGID_*: 0 (collision-free) switches the contacts
+// off, also under a <collision activate="true" />; 1 (SPH) and 2 (DEM) run as ODE
+// contacts with a note; 3 (Chrono) is Surge's own; other values are refused on their line.
+TEST(GencaseReader, RigidAlgorithmZeroIsCollisionFree) {
+    const std::string floating = R"(<floatings><floating mkbound="4" rhopbody="2000" /></floatings>)";
+    auto run = [&](const std::string& value, const std::string& special, std::vector<std::string>* notes) {
+        surge::test::TempDir d;
+        surge::test::write_file(d / "c.xml", tank(floating, special + R"(<parameters><parameter key="RigidAlgorithm" value=")" +
+                                                               value + R"(" /></parameters>)"));
+        surge::gencase::GenStats st;
+        const auto m = surge::gencase::generate_case((d / "c.xml").string(), {}, &st);
+        if (notes) *notes = st.notes;
+        return m.contact.collisions;
+    };
+    auto has = [](const std::vector<std::string>& notes, const std::string& what) {
+        for (const auto& n : notes)
+            if (n.find(what) != std::string::npos) return true;
+        return false;
+    };
+    std::vector<std::string> notes;
+    EXPECT_FALSE(run("0", "", &notes));
+    EXPECT_TRUE(has(notes, "RigidAlgorithm 0 (line ")) << notes.size();
+    EXPECT_TRUE(has(notes, "collision-free"));
+    EXPECT_FALSE(run("0", R"(<special><chrono><collision activate="true" /></chrono></special>)", nullptr));
+    EXPECT_TRUE(run("1", "", &notes));
+    EXPECT_TRUE(has(notes, "RigidAlgorithm 1 (line "));
+    EXPECT_TRUE(has(notes, "ODE's rigid contacts"));
+    EXPECT_TRUE(run("3", "", &notes));
+    EXPECT_FALSE(has(notes, "RigidAlgorithm"));
+    EXPECT_FALSE(run("3", R"(<special><chrono><collision activate="false" /></chrono></special>)", nullptr));
+    const std::vector<std::pair<std::string, std::string>> bad = {
+        {R"(<parameter key="RigidAlgorithm" value="4" />)", "must be 0 (collision-free), 1 (SPH collisions), 2 (DEM) or 3 (Chrono)"}};
+    expect_refused(floating, "<parameters>", "</parameters>", bad);
+}
+
 // <force> gauges (_FmtXML_Gauges.xml): the target mkbound must name a fixed or moving solid;
 // a floating body's force is in out/floating.csv. active="false" leaves a gauge, or the whole
 // section, out.

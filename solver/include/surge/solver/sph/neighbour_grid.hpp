@@ -196,9 +196,9 @@ public:
     }
 
     // Marks every cell within kReachCells cells (along each axis) of a cell that holds a
-    // particle of `group`, after a sort (not on grids with periodic increments). A point whose cell is unmarked has no such particle
-    // within kReachCells cell sizes, hence none within radius() while radius() stays below
-    // that: the wall particles that no fluid reaches (most of a 3-D flume's) skip their
+    // particle of `group`, after a sort (not on grids with periodic increments). A point
+    // whose cell is unmarked has no such particle within kReachCells cell sizes, hence none
+    // within radius() while radius() stays below that: the wall particles that no fluid reaches (most of a 3-D flume's) skip their
     // search at the cost of one byte read. Exact: where the mark says "maybe", the search
     // runs as before. Without a marking (or past the reach) every point may be reached.
     static constexpr int kReachCells = 3;   // cells of support/2: support + drift up to support/2
