@@ -343,9 +343,10 @@ void cmd_drawbeach(Env& env, const Elem* e) {
 // the mesh's cross-section at mid-y: a sphere's disc, a cylinder along y its disc, one in
 // the x-z plane its rectangle. Face mode, <layers> and mask (hidden faces) are GenCase's
 // surface drawing, which Surge does not do for round solids: refused on their line.
-void draw_round(Env& env, const Elem* e, std::vector<double> v, const std::vector<int>& tri) {
+void draw_round(Env& env, const Elem* e, std::vector<double> v, const std::vector<int>& tri,
+                const char* kind = "round solids") {
     if (env.st.mode == DrawMode::Face)
-        fail(env.x.ctx, e, "face mode (setdrawmode face) is not drawn for round solids; draw it in solid mode");
+        fail(env.x.ctx, e, std::string("face mode (setdrawmode face) is not drawn for ") + kind + "; draw it in solid mode");
     if (has_attr(e, "mask")) fail(env.x.ctx, e, "mask (hidden faces) is for face mode, which Surge does not draw here");
     for (std::size_t i = 0; i + 2 < v.size(); i += 3) {
         const Vec3 w = env.st.t * Vec3(v[i], v[i + 1], v[i + 2]);
@@ -387,6 +388,22 @@ void cmd_drawcylinder(Env& env, const Elem* e) {
     std::vector<int> t;
     cylinder_triangles(pts[0], pts[1], r, 128, v, t);
     draw_round(env, e, std::move(v), t);
+}
+
+// drawpyramid (GenCase): the first point is the apex, the others the base polygon in order.
+// Drawn as the closed mesh of its faces (the base as a fan from its first corner, so a
+// convex base; a non-convex one is refused as self-intersecting), in solid mode only.
+void cmd_drawpyramid(Env& env, const Elem* e) {
+    require_pen(env, e);
+    const std::vector<Vec3> pts = read_points(env, e, {"point"});
+    if (pts.size() < 4) fail(env.x.ctx, e, "drawpyramid needs 4 or more <point>s (the apex, then the base's corners)");
+    const int n = static_cast<int>(pts.size()) - 1;
+    std::vector<double> v;
+    std::vector<int> t;
+    for (const Vec3& p : pts) v.insert(v.end(), {p.x(), p.y(), p.z()});
+    for (int i = 1; i + 1 < n; ++i) t.insert(t.end(), {1, 1 + i, 2 + i});
+    for (int i = 0; i < n; ++i) t.insert(t.end(), {0, 1 + (i + 1) % n, 1 + i});
+    draw_round(env, e, std::move(v), t, "pyramids");
 }
 
 // drawfilestl and drawfileply: a closed mesh from a file, placed by its drawmove,
@@ -537,7 +554,7 @@ void run_commands(CaseXml& x, const CaseModel& m, double h, Lattice& lat, Geomet
     Env env{x, m, lat, geo, State{}, default_layers(h, m.dp), {}};
     for_children(x.ctx, x.mainlist,
                  {"setdrawmode", "setshapemode", "setmkfluid", "setmkbound", "setmkvoid", "drawbox",
-                  "drawprism", "drawbeach", "drawfilestl", "drawfileply", "drawsphere", "drawcylinder", "fillbox", "matrixreset", "matrixsave",
+                  "drawprism", "drawbeach", "drawfilestl", "drawfileply", "drawpyramid", "drawsphere", "drawcylinder", "fillbox", "matrixreset", "matrixsave",
                   "matrixload", "move", "rotate", "scale", "shapeout"},
                  [&](const Elem* e) {
                      const std::string n = e->Name();
@@ -554,6 +571,7 @@ void run_commands(CaseXml& x, const CaseModel& m, double h, Lattice& lat, Geomet
                      else if (n == "drawbeach") cmd_drawbeach(env, e);
                      else if (n == "drawfilestl") cmd_drawfile(env, e, false);
                      else if (n == "drawfileply") cmd_drawfile(env, e, true);
+                     else if (n == "drawpyramid") cmd_drawpyramid(env, e);
                      else if (n == "drawsphere") cmd_drawsphere(env, e);
                      else if (n == "drawcylinder") cmd_drawcylinder(env, e);
                      else if (n == "fillbox") cmd_fillbox(env, e);

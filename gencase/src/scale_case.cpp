@@ -112,6 +112,7 @@ std::vector<Rule> mainlist_rules() {
         {"drawprism", {{"mask", Dim::None}}, {point, {"layers", {{"vdp", Dim::None}}, {}}}},
         {"drawbeach", {}, {point}},
         {"drawsphere", {{"radius", Dim::Length}}, {point}},
+        {"drawpyramid", {{"mask", Dim::None}}, {point}},
         {"drawcylinder", {{"radius", Dim::Length}, {"mask", Dim::None}}, {point}},
         {"drawfilestl", {{"file", Dim::Path}},
          {vec("drawmove", Dim::Length), {"drawrotate", {{"angx", Dim::None}, {"angy", Dim::None}, {"angz", Dim::None}}, {}},

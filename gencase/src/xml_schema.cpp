@@ -42,6 +42,7 @@ std::vector<Rule> make_rules() {
         {p(main + "drawcylinder"), Use::Differs,
          "solid mode only (mask refused): an inscribed 128-sided cylinder within 0.03 % of the radius, drawn and collided "
          "with as a closed mesh"},
+        {p(main + "drawpyramid"), Use::Differs, "solid mode only (mask refused): the closed mesh of the apex and a convex base"},
         {p(main + "drawprism/layers"), Use::Ignored, "a face-mode prism gets the layers at its faces and on its dry side (docs/gencase.md)"},
         // floatings and properties
         {"casedef/floatings/floating/masspart", Use::Ignored, "each particle of a body carries massbody / particle count"},

@@ -149,6 +149,48 @@ TEST(GencaseRound, AFloatingSphereCollidesAsItsMesh) {
     EXPECT_GT(nearest, 0.05 * (1 - 1.2e-3));
 }
 
+// drawpyramid: apex first, then a convex base (here a tilted plane quadrilateral). Its faces are
+// planes, so the fill is exact: every lattice site inside it (by more than 1e-9) is a
+// particle and none lies outside.
+TEST(GencaseRound, PyramidFillsItsPolyhedron) {
+    surge::test::TempDir d;
+    // The base in the tilted plane z = -0.13 + 0.05 x + 0.02 y.
+    std::vector<Vec3> base = {{-0.12, -0.11, 0}, {0.14, -0.105, 0}, {0.135, 0.12, 0}, {-0.115, 0.125, 0}};
+    for (Vec3& b : base) b.z() = -0.13 + 0.05 * b.x() + 0.02 * b.y();
+    const Vec3 apex(0.013, 0.021, 0.17);
+    std::string xml = "<drawpyramid>";
+    auto point = [](const Vec3& p) {
+        return "<point x=\"" + std::to_string(p.x()) + "\" y=\"" + std::to_string(p.y()) + "\" z=\"" + std::to_string(p.z()) + "\" />";
+    };
+    xml += point(apex);
+    for (const Vec3& b : base) xml += point(b);
+    xml += "</drawpyramid>";
+    const auto m = generate(d, case_with(xml, false));
+    // Signed distance inside each face's plane, the normals pointing to the centroid.
+    std::vector<std::pair<Vec3, Vec3>> planes;   // point, inward unit normal
+    Vec3 centroid = apex;
+    for (const Vec3& b : base) centroid += b;
+    centroid /= 5;
+    auto add = [&](const Vec3& a, const Vec3& b, const Vec3& c) {
+        Vec3 n = (b - a).cross(c - a).normalized();
+        if (n.dot(centroid - a) < 0) n = -n;
+        planes.push_back({a, n});
+    };
+    add(base[0], base[1], base[2]);
+    for (int i = 0; i < 4; ++i) add(apex, base[i], base[(i + 1) % 4]);
+    expect_lattice_fill(m, false, 1e-9, [&](const Vec3& p) {
+        double inside = 1;
+        for (const auto& [a, n] : planes) inside = std::min(inside, n.dot(p - a));
+        return inside;
+    });
+    EXPECT_NE(error_of(d, case_with(R"(<setdrawmode mode="face" /><drawpyramid><point x="0" y="0" z="0.1" /><point x="0" y="0" z="0" /><point x="0.1" y="0" z="0" /><point x="0" y="0.1" z="0" /></drawpyramid>)", false))
+                  .find("<drawpyramid>: face mode (setdrawmode face) is not drawn for pyramids"),
+              std::string::npos);
+    EXPECT_NE(error_of(d, case_with(R"(<drawpyramid><point x="0" y="0" z="0.1" /><point x="0" y="0" z="0" /><point x="0.1" y="0" z="0" /></drawpyramid>)", false))
+                  .find("needs 4 or more <point>s"),
+              std::string::npos);
+}
+
 TEST(GencaseRound, WhatSurgeDoesNotDrawIsRefusedOnItsLine) {
     surge::test::TempDir d;
     const std::string sph = R"(<drawsphere radius="0.05"><point x="0" y="0" z="0" /></drawsphere>)";
