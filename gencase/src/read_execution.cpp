@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <map>
 #include <set>
+#include <utility>
 
 namespace surge::gencase {
 using namespace xml;
@@ -18,10 +19,11 @@ namespace {
 // and comes back through the lower one (DualSPHysics' PeriXinc; an inclined channel's bed
 // rises by it from the lower edge to the upper one), likewise Y... and Z...; XYPeriodic,
 // XZPeriodic, YZPeriodic make two axes periodic with no increment. active="false" leaves
-// the parameter out, as DualSPHysics does. A non-zero increment is kept in `incs` for
-// check_periodic_increments. Returns false when `key` is none of them.
+// the parameter out, as DualSPHysics does. A non-zero increment is kept in `incs` (its
+// element and the axis it moves along) for check_periodic_increments. Returns false when
+// `key` is none of them.
 bool read_periodic(CaseXml& x, const Elem* k, const std::string& key, CaseModel& m,
-                   std::vector<const Elem*>& incs) {
+                   std::vector<std::pair<const Elem*, int>>& incs) {
     static const std::map<std::string, std::string> axes = {
         {"XPeriodicIncY", "x"}, {"XPeriodicIncZ", "x"}, {"YPeriodicIncX", "y"},
         {"YPeriodicIncZ", "y"}, {"ZPeriodicIncX", "z"}, {"ZPeriodicIncY", "z"},
@@ -41,7 +43,7 @@ bool read_periodic(CaseXml& x, const Elem* k, const std::string& key, CaseModel&
         if (v != 0 && target == 1 && m.dim == 2)
             fail(x.ctx, k, "parameter " + key + ": a 2-D case has no y to move along (expected value=\"0\")");
         p.periodic_inc[std::size_t(key[0] - 'X')][target] = v;
-        if (v != 0) incs.push_back(k);
+        if (v != 0) incs.emplace_back(k, target);
     }
     return true;
 }
@@ -68,13 +70,12 @@ void read_rigid_algorithm(CaseXml& x, const Elem* k, CaseModel& m) {
 // An increment along an axis that is periodic itself would make the periods a sheared
 // lattice in which wrapping depends on the order of the axes: refused, as a case needs
 // none (an inclined channel is periodic along one axis and moves along the other).
-void check_periodic_increments(CaseXml& x, const std::vector<const Elem*>& incs, const CaseModel& m) {
+void check_periodic_increments(CaseXml& x, const std::vector<std::pair<const Elem*, int>>& incs,
+                               const CaseModel& m) {
     const int periodic[3] = {m.parameters.periodic_x, m.parameters.periodic_y, m.parameters.periodic_z};
-    for (const Elem* k : incs) {
-        const std::string key = attr_str(k, "key");
-        const int target = key.back() - 'X';
+    for (const auto& [k, target] : incs) {
         if (periodic[target])
-            fail(x.ctx, k, "parameter " + key + ": an increment along " + std::string(1, "xyz"[target]) +
+            fail(x.ctx, k, "parameter " + attr_str(k, "key") + ": an increment along " + std::string(1, "xyz"[target]) +
                                ", which is periodic itself, is not supported (expected value=\"0\", or " +
                                std::string(1, "xyz"[target]) + " not periodic)");
     }
@@ -85,7 +86,7 @@ void read_parameters(CaseXml& x, const Elem* e, CaseModel& m) {
     at_most_once(x.ctx, e, {"simulationdomain"});
     std::map<std::string, int> seen;   // key -> line of its first <parameter>
     const Elem* riemann = nullptr;     // the RiemannSolver parameter, checked against the others
-    std::vector<const Elem*> periodic_incs;   // the non-zero periodic increments
+    std::vector<std::pair<const Elem*, int>> periodic_incs;   // the non-zero periodic increments
     const Elem* rigid = nullptr;       // the RigidAlgorithm parameter
     for_children(x.ctx, e, {"parameter", "simulationdomain"}, [&](const Elem* k) {
         if (std::string(k->Name()) == "simulationdomain") {
