@@ -122,6 +122,136 @@
                     <point0 x="0.48" y="0.0" z="0" />
                     <point2 x="0.48" y="0.0" z="0.18" />
                 </swl>
+                <!-- an array 0.2-0.68 m from the piston face every 0.02 m (x = 0.30-0.78, 25
+                     gauges): a wave this steep exchanges energy between its harmonics along the
+                     flume with a period of about 0.5 m, so its height at one gauge depends on
+                     where the gauge stands; the array spans one such period
+                     (tests/validation/test_wavemaker_validation.cpp, docs/waves.md) -->
+                <swl name="a0.30">
+                    <pointdp coefdp="0.25" />
+                    <point0 x="0.30" y="0.0" z="0" />
+                    <point2 x="0.30" y="0.0" z="0.18" />
+                </swl>
+                <swl name="a0.32">
+                    <pointdp coefdp="0.25" />
+                    <point0 x="0.32" y="0.0" z="0" />
+                    <point2 x="0.32" y="0.0" z="0.18" />
+                </swl>
+                <swl name="a0.34">
+                    <pointdp coefdp="0.25" />
+                    <point0 x="0.34" y="0.0" z="0" />
+                    <point2 x="0.34" y="0.0" z="0.18" />
+                </swl>
+                <swl name="a0.36">
+                    <pointdp coefdp="0.25" />
+                    <point0 x="0.36" y="0.0" z="0" />
+                    <point2 x="0.36" y="0.0" z="0.18" />
+                </swl>
+                <swl name="a0.38">
+                    <pointdp coefdp="0.25" />
+                    <point0 x="0.38" y="0.0" z="0" />
+                    <point2 x="0.38" y="0.0" z="0.18" />
+                </swl>
+                <swl name="a0.40">
+                    <pointdp coefdp="0.25" />
+                    <point0 x="0.40" y="0.0" z="0" />
+                    <point2 x="0.40" y="0.0" z="0.18" />
+                </swl>
+                <swl name="a0.42">
+                    <pointdp coefdp="0.25" />
+                    <point0 x="0.42" y="0.0" z="0" />
+                    <point2 x="0.42" y="0.0" z="0.18" />
+                </swl>
+                <swl name="a0.44">
+                    <pointdp coefdp="0.25" />
+                    <point0 x="0.44" y="0.0" z="0" />
+                    <point2 x="0.44" y="0.0" z="0.18" />
+                </swl>
+                <swl name="a0.46">
+                    <pointdp coefdp="0.25" />
+                    <point0 x="0.46" y="0.0" z="0" />
+                    <point2 x="0.46" y="0.0" z="0.18" />
+                </swl>
+                <swl name="a0.48">
+                    <pointdp coefdp="0.25" />
+                    <point0 x="0.48" y="0.0" z="0" />
+                    <point2 x="0.48" y="0.0" z="0.18" />
+                </swl>
+                <swl name="a0.50">
+                    <pointdp coefdp="0.25" />
+                    <point0 x="0.50" y="0.0" z="0" />
+                    <point2 x="0.50" y="0.0" z="0.18" />
+                </swl>
+                <swl name="a0.52">
+                    <pointdp coefdp="0.25" />
+                    <point0 x="0.52" y="0.0" z="0" />
+                    <point2 x="0.52" y="0.0" z="0.18" />
+                </swl>
+                <swl name="a0.54">
+                    <pointdp coefdp="0.25" />
+                    <point0 x="0.54" y="0.0" z="0" />
+                    <point2 x="0.54" y="0.0" z="0.18" />
+                </swl>
+                <swl name="a0.56">
+                    <pointdp coefdp="0.25" />
+                    <point0 x="0.56" y="0.0" z="0" />
+                    <point2 x="0.56" y="0.0" z="0.18" />
+                </swl>
+                <swl name="a0.58">
+                    <pointdp coefdp="0.25" />
+                    <point0 x="0.58" y="0.0" z="0" />
+                    <point2 x="0.58" y="0.0" z="0.18" />
+                </swl>
+                <swl name="a0.60">
+                    <pointdp coefdp="0.25" />
+                    <point0 x="0.60" y="0.0" z="0" />
+                    <point2 x="0.60" y="0.0" z="0.18" />
+                </swl>
+                <swl name="a0.62">
+                    <pointdp coefdp="0.25" />
+                    <point0 x="0.62" y="0.0" z="0" />
+                    <point2 x="0.62" y="0.0" z="0.18" />
+                </swl>
+                <swl name="a0.64">
+                    <pointdp coefdp="0.25" />
+                    <point0 x="0.64" y="0.0" z="0" />
+                    <point2 x="0.64" y="0.0" z="0.18" />
+                </swl>
+                <swl name="a0.66">
+                    <pointdp coefdp="0.25" />
+                    <point0 x="0.66" y="0.0" z="0" />
+                    <point2 x="0.66" y="0.0" z="0.18" />
+                </swl>
+                <swl name="a0.68">
+                    <pointdp coefdp="0.25" />
+                    <point0 x="0.68" y="0.0" z="0" />
+                    <point2 x="0.68" y="0.0" z="0.18" />
+                </swl>
+                <swl name="a0.70">
+                    <pointdp coefdp="0.25" />
+                    <point0 x="0.70" y="0.0" z="0" />
+                    <point2 x="0.70" y="0.0" z="0.18" />
+                </swl>
+                <swl name="a0.72">
+                    <pointdp coefdp="0.25" />
+                    <point0 x="0.72" y="0.0" z="0" />
+                    <point2 x="0.72" y="0.0" z="0.18" />
+                </swl>
+                <swl name="a0.74">
+                    <pointdp coefdp="0.25" />
+                    <point0 x="0.74" y="0.0" z="0" />
+                    <point2 x="0.74" y="0.0" z="0.18" />
+                </swl>
+                <swl name="a0.76">
+                    <pointdp coefdp="0.25" />
+                    <point0 x="0.76" y="0.0" z="0" />
+                    <point2 x="0.76" y="0.0" z="0.18" />
+                </swl>
+                <swl name="a0.78">
+                    <pointdp coefdp="0.25" />
+                    <point0 x="0.78" y="0.0" z="0" />
+                    <point2 x="0.78" y="0.0" z="0.18" />
+                </swl>
                 <swl name="x1.2">
                     <pointdp coefdp="0.25" />
                     <point0 x="1.2" y="0.0" z="0" />

@@ -218,3 +218,15 @@ add_test(NAME scripts.csv_headers.finds_bad
                  --stdout-has "bad_headers.csv: column 'mass [kg]': a 2-D case gives it per metre of width ([kg/m])"
                  -- ${SURGE_SCRIPTS_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_csv_headers.py --per-metre
                  ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_headers.csv)
+
+# stream_function_wave.py: at small height the wave of all orders is Stokes' second-order
+# one, whose second harmonic is a_2 = k a^2 / 4 (3 - s^2) / s^3, s = tanh(kd): 4.8098e-05 m
+# for H = 0.004 m, T = 0.64 s, d = 0.1 m (k = 11.851 1/m, by hand); the third-order
+# correction is (ka)^2 ~ 6e-4 of it. And the steep wave whose values
+# tests/validation/test_wavemaker_validation.cpp holds (H = 0.04 m).
+add_test(NAME scripts.stream_function_wave.stokes_limit
+         COMMAND ${check} --stdout-has "a_2 = 4.80" --stdout-has "2 a_1 / H = 0.999"
+                 -- ${SURGE_SCRIPTS_PYTHON} ${scripts}/stream_function_wave.py 0.1 0.64 0.004)
+add_test(NAME scripts.stream_function_wave.steep_reference
+         COMMAND ${check} --stdout-has "k = 11.5050 rad/m (linear 11.8509" --stdout-has "2 a_1 / H = 0.9237"
+                 -- ${SURGE_SCRIPTS_PYTHON} ${scripts}/stream_function_wave.py 0.1 0.64 0.04)

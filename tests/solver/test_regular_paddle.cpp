@@ -1,7 +1,7 @@
 // Regular-wave piston (execution/special/wavepaddles/piston): dispersion relation, the
 // Biesel transfer function against its other textbook form, the paddle velocity against the
 // derivative of its displacement, ramp, start, duration, gain and phase, and the
-// second-order target wave keeping its height.
+// second-order target wave keeping its height, and Madsen's second-order stroke by hand.
 #include "surge/core/errors.hpp"
 #include "surge/solver/waves/motion.hpp"
 #include "surge/solver/waves/piston_regular.hpp"
@@ -107,6 +107,35 @@ TEST(RegularPaddle, SecondOrderTargetKeepsTheHeightAndRaisesTheCrest) {
                       std::pow(std::sinh(kd), 3);
     EXPECT_NEAR(hi, 0.5 * w.height + a2, 1e-6 * w.height);
     EXPECT_GT(a2, 0.05 * w.height);   // this wave is nonlinear enough for the order to matter
+}
+
+// Madsen's (1971) second-order stroke, X2 = H^2 / (32 d) (3 cosh(kd) / sinh^3(kd) - 2 / m1)
+// sin(2 w t + 2 phi), by hand at kd = 0.5 (d = 0.1 m, H = 0.04 m, so w^2 = g k tanh(kd) gives
+// T = 1.3197277 s): sinh 0.5 = 0.521095, cosh 0.5 = 1.127626, m1 = 2 sinh^2 / (sinh cosh +
+// kd) = 0.499338, S/2 = H / (2 m1) = 0.0400530 m, X2 = 0.0005 (23.9076 - 4.00530) =
+// 0.00995112 m: a quarter of the first-order stroke, the band where the order matters. The
+// displacement carries it in phase with sin(2 w t); near kd = 1.16 it changes sign
+// (+0.0248 at kd = 1.15, -0.0123 at 1.16 for the bracket), which is why the validation
+// cases at kd ~ 1.18 cannot tell the orders apart.
+TEST(RegularPaddle, SecondOrderStrokeIsMadsens) {
+    RegularWaveParams w = wave(0.1, 1.3197276504, 0.04);
+    w.order = 2;
+    const RegularPaddle p(w);
+    EXPECT_NEAR(p.k() * w.depth, 0.5, 1e-9);
+    EXPECT_NEAR(p.first_amplitude(), 0.0400530060, 1e-9);
+    EXPECT_NEAR(p.second_amplitude(), 0.0099511183, 1e-9);
+    const double om = 2 * M_PI / w.period;
+    for (double t : {0.13, 0.61, 1.07, 2.9})
+        EXPECT_NEAR(p.displacement(t), 0.0400530060 * std::sin(om * t) + 0.0099511183 * std::sin(2 * om * t), 1e-9)
+            << "t = " << t;
+    // The sign change between kd = 1.15 and 1.16.
+    auto bracket_sign = [](double kd) {
+        RegularWaveParams v = wave(0.1, 2 * M_PI / std::sqrt(9.81 * kd / 0.1 * std::tanh(kd)), 0.04);
+        v.order = 2;
+        return RegularPaddle(v).second_amplitude();
+    };
+    EXPECT_GT(bracket_sign(1.15), 0.0);
+    EXPECT_LT(bracket_sign(1.16), 0.0);
 }
 
 TEST(RegularPaddle, RefusesNonPhysicalWaves) {

@@ -2,17 +2,31 @@
 // with H = 0.04 m (H/dp = 10, the issue's coarsest resolution) and a damping zone in front of
 // the end wall, in two cases:
 //  - examples/regular_waves2d.xml: d = 0.1 m, T = 0.64 s, kH/2 = 0.24, Ursell number 11, a
-//    steep wave at the edge of second-order theory;
+//    steep wave beyond second-order theory;
 //  - examples/regular_waves2d_mild.xml: d = 0.148 m, T = 0.78 s, kH/2 = 0.16, Ursell 7.7.
 // Over the steady state at the gauges (after the reflection of the first waves from the far
-// end has come back) three gauges 0.1 L and 0.25 L apart separate the incident and the
-// reflected wave and fit the wavenumber (post/wave_reflection.hpp, Mansard & Funke 1980).
-//  - The mean zero up-crossing (crest-to-trough) height at the first gauge within 5 % of H,
-//    the issue's figure. For a Stokes second-order wave this is H (the bound harmonic adds to
+// end has come back) gauges 0.1 L and 0.25 L apart separate the incident and the reflected
+// wave and fit the wavenumber (post/wave_reflection.hpp, Mansard & Funke 1980).
+//  - The mean zero up-crossing (crest-to-trough) height within 5 % of H, the issue's figure.
+//    For a Stokes second-order wave this is H at every gauge (the bound harmonic adds to
 //    crest and trough alike); the first harmonic alone is not, once higher harmonics carry
 //    part of the wave.
 //  - The damping zone leaves a reflected wave below 10 % of the incident one (the issue's
 //    figure); without it the end wall reflects all of it.
+// The steep wave does not keep one height along the flume: its harmonics exchange energy
+// with a period of about 0.5 m (measured with gauges every 0.02 m: the height at one gauge
+// runs from -5 % to +8 % of H, the first harmonic from -11 % to -5 %, in phase opposition to
+// the second and third), as a wave made by a paddle whose motion is right to second order
+// only does when third-order terms (kH/2)^2 ~ 6 % are not small. The height at one gauge
+// then says where the gauge stands in that exchange, not how good the wavemaker is. So the
+// steep case is measured with an array of 25 gauges spanning one period (examples/
+// regular_waves2d.xml, a0.30-a0.78): the mean of their heights against H, and the incident
+// first harmonic and wavenumber fitted over the whole array against the steady wave of
+// height H in this water computed to all orders (the stream-function wave of Rienecker &
+// Fenton 1981, zero mean mass flux as in a closed flume: scripts/stream_function_wave.py
+// 0.1 0.64 0.04 gives k = 11.505 rad/m, 2.9 % below the linear 11.851, and 2 a_1 = 0.9237 H).
+// Each of those two is asked to lie nearer the stream-function value than the linear one:
+// within half their distance.
 // A flap (examples/flap_waves2d.xml) makes the mild case's wave, hinged on the bed, with the
 // same criteria. And an irregular sea (examples/irregular_waves2d.xml), its Hm0 at two gauges
 // against the linear sea the paddle is driven for (the last test).
@@ -29,6 +43,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
@@ -41,6 +57,19 @@ struct WaveCase {
     std::vector<std::string> gauges;   // swl gauge names "xX", X the gauge's x
 };
 const WaveCase kSteep{0.1, 0.64, 4.5, 8.0, {"x0.35", "x0.4", "x0.48"}};
+// The steep case's array: 25 gauges a0.30 ... a0.78, 0.2-0.68 m from the piston face.
+std::vector<std::string> steep_array() {
+    std::vector<std::string> names;
+    for (int i = 0; i < 25; ++i) {
+        char buf[16];
+        std::snprintf(buf, sizeof buf, "a%.2f", 0.30 + 0.02 * i);
+        names.push_back(buf);
+    }
+    return names;
+}
+// The steady wave of height 0.04 m, period 0.64 s in 0.1 m of water (stream function, all
+// orders; scripts/stream_function_wave.py 0.1 0.64 0.04): wavenumber and first harmonic.
+constexpr double kSteepStreamK = 11.505, kSteepStreamFirstHarmonic = 0.9237;   // rad/m; 2 a_1 / H
 const WaveCase kMild{0.148, 0.78, 6.0, 9.0, {"x0.45", "x0.53", "x0.65"}};
 constexpr double kH = 0.04, kFace = 0.1;   // target height; the piston face at rest, x (m)
 
@@ -49,10 +78,9 @@ struct WaveFigures {
     double k_linear = 0, gauge_height = 0;
 };
 
-// The gauges' records over the steady state, separated with the fitted wavenumber.
-WaveFigures analyse(const std::filesystem::path& c, const WaveCase& w) {
+std::vector<post::WaveRecord> read_records(const std::filesystem::path& c, const std::vector<std::string>& names) {
     std::vector<post::WaveRecord> g;
-    for (const std::string& name : w.gauges) {
+    for (const std::string& name : names) {
         const test::GaugeSeries s = test::read_gauge_csv(c / "out/gauges" / (name + ".csv"), 1e9);
         post::WaveRecord r;
         r.x = std::stod(name.substr(1)) - kFace;
@@ -60,6 +88,12 @@ WaveFigures analyse(const std::filesystem::path& c, const WaveCase& w) {
         r.eta = s.z;
         g.push_back(r);
     }
+    return g;
+}
+
+// The gauges' records over the steady state, separated with the fitted wavenumber.
+WaveFigures analyse(const std::filesystem::path& c, const WaveCase& w) {
+    const std::vector<post::WaveRecord> g = read_records(c, w.gauges);
     WaveFigures f;
     if (g[0].t.size() < 1000 || g[0].t.back() < w.t1 - 0.01) {
         ADD_FAILURE() << c << ": gauge records too short";
@@ -106,14 +140,46 @@ std::filesystem::path run_variant(const char* env, const test::TempDir& d, const
     EXPECT_EQ(r.exit_code, 0) << r.output;
     return c;
 }
+
+// The steep case over its array (see the top): the mean of the 25 gauges' heights within 5 %
+// of H; the incident first harmonic and the wavenumber fitted over the array (Mansard &
+// Funke) within half the distance between the stream-function and the linear values; the
+// reflection below 10 %. The single gauges' heights are reported, not asked.
+void expect_steep_array_targets(const std::filesystem::path& c) {
+    const std::vector<post::WaveRecord> g = read_records(c, steep_array());
+    ASSERT_GE(g[0].t.size(), 1000u) << c << ": gauge records too short";
+    ASSERT_GE(g[0].t.back(), kSteep.t1 - 0.01) << c << ": gauge records too short";
+    double sum = 0, lo = 1e300, hi = -1e300;
+    for (const post::WaveRecord& r : g) {
+        const double h = post::mean_wave_height(r, kSteep.t0, kSteep.t1);
+        sum += h, lo = std::min(lo, h), hi = std::max(hi, h);
+    }
+    const double mean_height = sum / double(g.size());
+    const double k_linear = solver::dispersion_wavenumber(2 * M_PI / kSteep.period, kSteep.depth, 9.81);
+    const post::IncidentReflected r = post::fit_wavenumber(g, kSteep.period, k_linear, kSteep.t0, kSteep.t1);
+    std::cout << "steep regular waves, " << c.string() << ", array of " << g.size() << " gauges " << g.front().x
+              << "-" << g.back().x << " m from the face: mean height " << mean_height << " m ("
+              << 100 * (mean_height / kH - 1) << " % of H), single gauges " << 100 * (lo / kH - 1) << " to "
+              << 100 * (hi / kH - 1) << " %; incident first harmonic 2 a_I = " << 2 * r.incident << " m ("
+              << 2 * r.incident / kH << " H; stream function " << kSteepStreamFirstHarmonic << " H), K_r "
+              << r.coefficient << "; k " << r.k << " rad/m (stream function " << kSteepStreamK << ", linear "
+              << k_linear << "), fit RMS " << r.rms_residual << " m\n";
+    ::testing::Test::RecordProperty("array_mean_height_error_pct", std::to_string(100 * (mean_height / kH - 1)));
+    ::testing::Test::RecordProperty("array_single_gauge_height_min_pct", std::to_string(100 * (lo / kH - 1)));
+    ::testing::Test::RecordProperty("array_single_gauge_height_max_pct", std::to_string(100 * (hi / kH - 1)));
+    ::testing::Test::RecordProperty("reflection_coefficient", std::to_string(r.coefficient));
+    EXPECT_NEAR(mean_height, kH, 0.05 * kH);
+    EXPECT_LT(r.coefficient, 0.10);
+    EXPECT_NEAR(2 * r.incident / kH, kSteepStreamFirstHarmonic, 0.5 * (1 - kSteepStreamFirstHarmonic));
+    EXPECT_NEAR(r.k, kSteepStreamK, 0.5 * std::abs(k_linear - kSteepStreamK));
+}
 }  // namespace
 
 // SURGE_REGULAR_WAVES_CASE=DIR analyses a finished run of examples/regular_waves2d.xml
-// (`surge gencase examples/regular_waves2d.xml DIR && surge run DIR`, ~11 min on 2 cores).
+// (`surge gencase examples/regular_waves2d.xml DIR && surge run DIR`, 11 min on 2 cores in the run of docs/waves.md, 17 min on a slower day).
 TEST(WavemakerValidation, SecondOrderPistonSteepWave) {
     test::TempDir d;
-    const WaveFigures f = analyse(run_variant("SURGE_REGULAR_WAVES_CASE", d, "regular_waves2d.xml", "", ""), kSteep);
-    expect_issue_targets(f);
+    expect_steep_array_targets(run_variant("SURGE_REGULAR_WAVES_CASE", d, "regular_waves2d.xml", "", ""));
 }
 
 // SURGE_REGULAR_WAVES_MILD_CASE=DIR: a finished run of examples/regular_waves2d_mild.xml (~26 min).
@@ -126,10 +192,8 @@ TEST(WavemakerValidation, SecondOrderPistonMildWave) {
 // SURGE_REGULAR_WAVES1_CASE=DIR: a finished run of regular_waves2d.xml with waveorder 1.
 TEST(WavemakerValidation, FirstOrderPistonSteepWave) {
     test::TempDir d;
-    const WaveFigures f = analyse(run_variant("SURGE_REGULAR_WAVES1_CASE", d, "regular_waves2d.xml",
-                                              "<waveorder value=\"2\" />", "<waveorder value=\"1\" />"),
-                                  kSteep);
-    expect_issue_targets(f);
+    expect_steep_array_targets(run_variant("SURGE_REGULAR_WAVES1_CASE", d, "regular_waves2d.xml",
+                                           "<waveorder value=\"2\" />", "<waveorder value=\"1\" />"));
 }
 
 // SURGE_FLAP_WAVES_CASE=DIR: a finished run of examples/flap_waves2d.xml (69 min on 2 cores
