@@ -6,8 +6,11 @@
 //   used differently  the table's note says how
 //   ignored           switched off (_), a comment, the table's note, or not read by Surge
 //   refused           the reader refuses it (the message gencase would stop with)
-//   unchecked         after the point where gencase stops (an error that is not a refusal
-//                     of one element, e.g. a bad value): fix that first
+//   unchecked         not reached by the reader because gencase stops first (an error that is
+//                     not a refusal of one element, e.g. a bad value): fix that, then check
+//                     again. The reader does not go through the file in its order (the
+//                     mainlist comes after the execution section), so this holds for every
+//                     element it did not reach, before the stop's line or after it
 #include "surge/gencase/gencase.hpp"
 
 #include "xml_read.hpp"
@@ -27,7 +30,8 @@ namespace {
 struct Walker {
     const Usage& u;
     std::map<Usage::Key, std::string> refused;
-    int stop_line = 0;  // > 0: gencase stopped there (not a refused element)
+    int stop_line = 0;  // > 0: gencase stopped there (not a refused element), so what the
+                        // reader did not reach is unchecked, wherever it stands in the file
     CheckResult& out;
     std::ostringstream os;
 
@@ -51,7 +55,7 @@ struct Walker {
         Use use = Use::Used;
         std::string note;
         const Rule* own = rule(path);
-        const bool after_stop = stop_line > 0 && ln > stop_line;
+        const bool stopped = stop_line > 0;
         bool unchecked = false;
         if (e->Name()[0] == '_') {
             line(ln, Use::Ignored, false, path, "switched off (the name starts with _)");
@@ -72,9 +76,9 @@ struct Walker {
         } else if (inherited) {  // inside an element Surge reads its own way, and not read
             use = Use::Ignored;
             note = std::string("part of ") + inherited->path + ", which Surge replaces";
-        } else if (after_stop) {
+        } else if (stopped) {
             unchecked = true;
-            note = "gencase stops at line " + std::to_string(stop_line) + " first";
+            note = "not reached: gencase stops at line " + std::to_string(stop_line) + " first";
         } else {
             use = Use::Ignored, note = "not read by Surge";
         }
@@ -95,7 +99,7 @@ struct Walker {
                 line(ln, use, false, what, "with its element");
             } else if (u.attrs.count({ln, ap})) {
                 line(ln, Use::Used, false, what, "");
-            } else if (unchecked || after_stop) {
+            } else if (unchecked || stopped) {
                 line(ln, Use::Used, true, what, "");
             } else {
                 line(ln, Use::Ignored, false, what, "not read by Surge");

@@ -323,6 +323,8 @@ double link_coefficient(CaseXml& x, const Elem* link, const char* name) {
 // link_hinge, link_spheric, link_linearspring, link_coulombdamping (DualSPHysics 5.4,
 // _FmtXML_Chrono.xml). idbody1 / idbody2 name chrono bodies (bodyfloating: the body;
 // bodyfixed or "domain": the fixed world); idbody2 may be left out for the world.
+constexpr int kMkList = -3;   // a chrono body id given to several floating mks at once
+
 void read_link(CaseXml& x, const Elem* k, const std::map<std::string, int>& ids, CaseModel& m) {
     const std::string n = k->Name();
     BodyLink l;
@@ -342,6 +344,8 @@ void read_link(CaseXml& x, const Elem* k, const std::map<std::string, int>& ids,
                                (known.empty() ? "" : " or one of: " + known) + ")");
         }
         if (it->second == -2) fail(x.ctx, k, std::string(attr) + " \"" + id + "\" is a bodymoving: Surge links floating bodies and the fixed world only");
+        if (it->second == kMkList)
+            fail(x.ctx, k, std::string(attr) + " \"" + id + "\" is a bodyfloating of several mkbound: a link joins one body (expected the id of a single-mk body)");
         const bool floating = std::any_of(x.floatings.begin(), x.floatings.end(),
                                           [&](const FloatingDecl& f) { return f.body.mkbound == it->second; });
         if (it->second >= 0 && !floating)
@@ -387,8 +391,10 @@ void read_link(CaseXml& x, const Elem* k, const std::map<std::string, int>& ids,
 }
 
 void read_chrono(CaseXml& x, const Elem* e, CaseModel& m) {
-    std::map<std::string, int> ids;   // chrono body id -> mkbound (-1 fixed, -2 moving)
+    if (!attr_bool(x.ctx, e, "active", true)) return;   // <chrono active="false">: none of it
+    std::map<std::string, int> ids;   // chrono body id -> mkbound (-1 fixed, -2 moving, kMkList)
     std::vector<const Elem*> links;
+    std::vector<int> without_model, imposed;   // lines of bodies, for the notes
     for_children(x.ctx, e, {"savedata", "schemescale", "collisiondp", "distancedp", "collision", "bodyfixed",
                             "bodyfloating", "bodymoving", "link_hinge", "link_spheric", "link_linearspring",
                             "link_coulombdamping"},
@@ -401,19 +407,44 @@ void read_chrono(CaseXml& x, const Elem* e, CaseModel& m) {
                      } else if (n == "collision") {
                          read_collision(x, k, m);
                      } else if (n.rfind("body", 0) == 0) {
+                         if (!attr_bool(x.ctx, k, "active", true)) return;
+                         if (n != "bodymoving" && !has_attr(k, "modelfile")) without_model.push_back(k->GetLineNum());
+                         if (has_attr(k, "imposefric") && attr_bool(x.ctx, k, "imposefric", false))
+                             imposed.push_back(k->GetLineNum());
                          Material mat;
                          if (has_attr(k, "Kfric")) mat.kfric = req_double(x.ctx, k, "Kfric");
                          if (has_attr(k, "Sfric")) mat.sfric = req_double(x.ctx, k, "Sfric");
                          if (has_attr(k, "Restitution_Coefficient"))
                              mat.restitution = req_double(x.ctx, k, "Restitution_Coefficient");
                          if (!has_attr(k, "mkbound")) fail(x.ctx, k, "missing attribute mkbound");
-                         const int mk = attr_int(x.ctx, k, "mkbound", 0);
-                         if (mat.kfric >= 0 || mat.sfric >= 0 || mat.restitution >= 0) x.chrono_materials[mk] = mat;
-                         if (n == "bodyfloating" && has_attr(k, "id")) x.chrono_names[mk] = attr_str(k, "id");
-                         if (has_attr(k, "id")) ids[attr_str(k, "id")] = n == "bodyfloating" ? mk : n == "bodyfixed" ? -1 : -2;
+                         // "Several objects can be defined in one line using a list of mkbound
+                         // values" (DualSPHysics' chrono format): one body per mk, sharing the id.
+                         const std::vector<int> mks = parse_mk_list(x, k, attr_str(k, "mkbound"), x.boundcount);
+                         for (int mk : mks) {
+                             if (mat.kfric >= 0 || mat.sfric >= 0 || mat.restitution >= 0) x.chrono_materials[mk] = mat;
+                             if (n == "bodyfloating" && has_attr(k, "id"))
+                                 x.chrono_names[mk] = mks.size() == 1 ? attr_str(k, "id") : attr_str(k, "id") + "_" + std::to_string(mk);
+                         }
+                         // A link names one body: an id that stands for several floating mks is
+                         // refused where a link uses it (kMkList).
+                         if (has_attr(k, "id"))
+                             ids[attr_str(k, "id")] = n == "bodyfloating" ? (mks.size() == 1 ? mks[0] : kMkList)
+                                                      : n == "bodyfixed" ? -1 : -2;
                      }
                  });
     for (const Elem* k : links) read_link(x, k, ids, m);
+    auto lines = [](const std::vector<int>& v) {
+        std::string s;
+        for (int l : v) s += (s.empty() ? "" : ", ") + std::to_string(l);
+        return s;
+    };
+    if (!without_model.empty())
+        x.notes.push_back("chrono bodies without modelfile (line " + lines(without_model) +
+                          "): DualSPHysics gives them no contacts; Surge collides every floating and fixed body "
+                          "with the shape drawn for its mk (docs/floating.md)");
+    if (!imposed.empty())
+        x.notes.push_back("chrono imposefric (line " + lines(imposed) + ") is not applied: a pair of bodies in "
+                          "contact takes the smaller of their two friction coefficients (docs/floating.md)");
 }
 }  // namespace
 

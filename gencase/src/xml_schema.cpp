@@ -26,6 +26,11 @@ std::vector<Rule> make_rules() {
     };
     const char* normals_instead =
         "not applied: Surge computes every boundary particle's normal from the drawn solids (docs/normals.md)";
+    const char* chrono_model_differs =
+        "not read: every floating and fixed body collides with the shape drawn for its mk, a body without "
+        "modelfile too (in DualSPHysics it then has no contacts; docs/floating.md)";
+    const char* chrono_imposefric_differs =
+        "not applied: a pair of bodies in contact takes the smaller of their two friction coefficients (docs/floating.md)";
     std::vector<Rule> rules = {
         // casedef/mkconfig
         {"casedef/mkconfig/mkorientbound", Use::Ignored, "orientation of GenCase's output axes: no effect on the particles"},
@@ -92,6 +97,14 @@ std::vector<Rule> make_rules() {
         {"execution/special/chrono/link_pulley", Use::Refused,
          "not supported: Surge links bodies with link_hinge, link_spheric, link_linearspring and link_coulombdamping"},
         {"execution/special/chrono/schemescale", Use::Ignored, "scale of Chrono's scheme output; no effect in Surge"},
+        {"execution/special/chrono/bodyfloating@modelfile", Use::Differs, chrono_model_differs},
+        {"execution/special/chrono/bodyfixed@modelfile", Use::Differs, chrono_model_differs},
+        {"execution/special/chrono/bodymoving@modelfile", Use::Differs, chrono_model_differs},
+        {"execution/special/chrono/bodyfloating@modelnormal", Use::Ignored, "Surge's contact shapes are closed solids: no normals to invert"},
+        {"execution/special/chrono/bodyfixed@modelnormal", Use::Ignored, "Surge's contact shapes are closed solids: no normals to invert"},
+        {"execution/special/chrono/bodyfloating@imposefric", Use::Differs, chrono_imposefric_differs},
+        {"execution/special/chrono/bodyfixed@imposefric", Use::Differs, chrono_imposefric_differs},
+
         {"execution/special/chrono/collision/contactmethod", Use::Differs,
          "0 (NSC) is Surge's rigid ODE contacts; 1 (SMC) also runs as rigid contacts, with a note"},
         {"execution/special/wavepaddles/piston_solitary/savemotion", Use::Ignored, "DualSPHysics' motion output; no effect in Surge"},

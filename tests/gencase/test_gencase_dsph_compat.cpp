@@ -469,6 +469,23 @@ TEST(GencaseDsphCompat, CheckListsEveryElementWithItsStatus) {
     EXPECT_NE(check_line(bad.output, "casedef/constantsdef/coefh").find("refused"), std::string::npos) << bad.output;
     EXPECT_NE(check_line(bad.output, "casedef/geometry/definition").find("unchecked"), std::string::npos) << bad.output;
     EXPECT_NE(bad.output.find("gencase stops with: "), std::string::npos);
+    // The reader reads the parameters (line 49) before the mainlist (lines 22-30): stopped at a
+    // parameter, the drawings above it are not reached, so they are unchecked, not "not read".
+    surge::test::write_file(d / "badpar_Def.xml",
+                            variant("CaseCheckClasses_Def.xml", {{"<parameter key=\"TimeMax\" value=\"1\" />",
+                                                                  "<parameter key=\"TimeMax\" value=\"x\" />"}}));
+    const auto badpar = surge::test::run_surge("gencase --check '" + (d / "badpar_Def.xml").string() + "'");
+    EXPECT_EQ(badpar.exit_code, 1);
+    EXPECT_NE(check_line(badpar.output, "execution/parameters/parameter[TimeMax]").find("refused"), std::string::npos)
+        << badpar.output;
+    for (const char* drawn : {"casedef/geometry/commands/mainlist/setmkfluid", "casedef/geometry/commands/mainlist/drawbox"}) {
+        const std::string l = check_line(badpar.output, drawn);
+        EXPECT_NE(l.find("unchecked"), std::string::npos) << drawn << "\n" << badpar.output;
+        EXPECT_NE(l.find("not reached: gencase stops at line 49 first"), std::string::npos) << l;
+    }
+    // What the table knows stays known.
+    EXPECT_NE(check_line(badpar.output, "casedef/mkconfig/mkorientbound").find("ignored"), std::string::npos);
+    EXPECT_EQ(badpar.output.find("not read by Surge"), std::string::npos) << badpar.output;
 }
 
 // lattice 2 (body-centred): a second particle at the centre of every lattice cell whose

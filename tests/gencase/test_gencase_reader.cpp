@@ -441,6 +441,57 @@ TEST(GencaseReader, ChronoCollision) {
     expect_refused("", "<special><chrono>", "</chrono></special>", bad);
 }
 
+// <bodyfloating> with a list of mkbound ("several objects can be defined in one line",
+// DualSPHysics' chrono format): one body per mk, each with the given Kfric and the name
+// id_mk; a link that names such an id is refused (it joins one body). active="false" on a body
+// or on <chrono> switches it off. Bodies without modelfile, and imposefric, get a note each:
+// Surge collides every floating and fixed body with its drawn shape and takes the smaller
+// friction of a pair.
+TEST(GencaseReader, ChronoBodiesOfAnMkListAndSwitchedOff) {
+    const std::string floats = R"(<floatings><floating mkbound="4" rhopbody="2000" /><floating mkbound="7" rhopbody="2000" /></floatings>)";
+    auto body = [](const surge::CaseModel& m, int mk) {
+        for (const auto& f : m.floatings)
+            if (f.mkbound == mk) return f;
+        ADD_FAILURE() << "no floating body of mk " << mk;
+        return surge::FloatingBody{};
+    };
+    surge::test::TempDir d;
+    surge::test::write_file(d / "c.xml", tank(floats, R"(<special><chrono>
+        <bodyfloating id="boulder" mkbound="4,7" Kfric="0.3" imposefric="true" />
+        <bodyfixed id="bed" mkbound="0" modelfile="AutoActual" /></chrono></special>)"));
+    surge::gencase::GenStats st;
+    const auto m = surge::gencase::generate_case((d / "c.xml").string(), {}, &st);
+    for (int mk : {4, 7}) {
+        EXPECT_EQ(body(m, mk).kfric, 0.3) << mk;
+        EXPECT_EQ(body(m, mk).name, "boulder_" + std::to_string(mk));
+    }
+    bool model_note = false, fric_note = false;
+    for (const auto& n : st.notes) {
+        model_note = model_note || n.find("chrono bodies without modelfile (line 22)") != std::string::npos;
+        fric_note = fric_note || n.find("chrono imposefric (line 22) is not applied") != std::string::npos;
+    }
+    EXPECT_TRUE(model_note);
+    EXPECT_TRUE(fric_note);
+    // A single mk keeps the id as its name; a switched-off body and a switched-off chrono
+    // section give nothing, not even a refusal of what they hold.
+    surge::test::TempDir d1;
+    const auto one = gen(d1, tank(floats, R"(<special><chrono><bodyfloating id="b4" mkbound="4" Kfric="0.2" />
+        <bodyfloating id="b7" mkbound="7" Kfric="0.5" active="false" /></chrono></special>)"));
+    EXPECT_EQ(body(one, 4).name, "b4");
+    EXPECT_EQ(body(one, 4).kfric, 0.2);
+    EXPECT_EQ(body(one, 7).name, "");
+    EXPECT_EQ(body(one, 7).kfric, -1.0);
+    surge::test::TempDir d2;
+    const auto off = gen(d2, tank(floats, R"(<special><chrono active="false"><bodyfloating id="b4" mkbound="4" Kfric="0.2" />
+        <link_pulley name="p" idbody1="b4" idbody2="domain" /></chrono></special>)"));
+    EXPECT_EQ(body(off, 4).kfric, -1.0);
+    const std::vector<std::pair<std::string, std::string>> bad = {
+        {R"(<bodyfloating id="b" mkbound="4,7" /><link_spheric idbody1="b" idbody2="domain"><rotpoint x="0.5" y="0" z="0.5" /></link_spheric>)",
+         "idbody1 \"b\" is a bodyfloating of several mkbound: a link joins one body"},
+        {R"(<bodyfloating id="b" mkbound="4-x" />)", "cannot read mk list \"4-x\""}};
+    expect_refused(floats, "<special><chrono>", "</chrono></special>", bad);
+}
+
 // RigidAlgorithm as DualSPHysics 5.4's FTRIGID_*: 0 (collision-free) switches the contacts
 // off, also under a <collision activate="true" />; 1 (SPH) and 2 (DEM) run as ODE
 // contacts with a note; 3 (Chrono) is Surge's own; other values are refused on their line.
