@@ -63,6 +63,19 @@ bool PrismFaces::visible_step(const Vec3& p, const Vec3& q, double eps) const {
     return !crossed || visible;  // no face found (rounding): drawn, as without a mask
 }
 
+PrismFaces::Depth PrismFaces::depth_under_drawn_face(const Vec3& p, double eps) const {
+    Depth best;
+    for (std::size_t f = 0; f < faces_.size(); ++f) {
+        if (face_hidden_[f]) continue;
+        const detail::Face& face = faces_[f];
+        const double d = -face.normal.dot(p - face.verts[0]);
+        if (d < -eps || d >= best.depth || !face.foot_inside(p, eps)) continue;
+        best.depth = std::max(d, 0.0);
+        best.normal = face.normal;
+    }
+    return best;
+}
+
 std::vector<PrismSpec> PrismFaces::outer_slabs(double depth) const {
     std::vector<PrismSpec> out;
     const std::size_t n = base_.size();
@@ -137,6 +150,29 @@ bool finish_face_shell(Lattice& lat, Geometry& geo, const FaceShell& s) {
         return false;
     }
     const bool planar = s.faces.planar();
+    // The layer at a face is the lattice points nearest it, within dp/2 (Surge's reading of
+    // GenCase's one layer per face). draw_face_layers took the points first inside each
+    // face: on a face that is no lattice plane (a beach) they stand up to dp above it, dp/2
+    // on average, and the water would lose half a cell per dp of such face (1.2 % of a
+    // flume with a 1:10 beach over a ninth of its length). So a surface point more than
+    // dp/2 under its face whose inward neighbour (along the face normal's largest component)
+    // is water becomes water of that mk, and the slabs below put the wall on the face's
+    // other side, where the points nearest the face then are.
+    for (std::size_t idx : s.surface) {
+        if (lat.kind[idx] != s.pen.kind || lat.mk[idx] != s.pen.mk) continue;
+        const PrismFaces::Depth under = s.faces.depth_under_drawn_face(lat.position(idx), tol);
+        if (!(under.depth > 0.5 * dp + tol)) continue;
+        int axis = 0;
+        for (int a = 1; a < 3; ++a)
+            if (!(planar && a == 1) && std::abs(under.normal[a]) > std::abs(under.normal[axis])) axis = a;
+        auto q = lat.ijk(idx);
+        q[axis] -= under.normal[axis] > 0 ? 1 : -1;
+        if (q[axis] < 0 || q[axis] >= dims[axis]) continue;
+        const std::size_t qi = lat.index(q[0], q[1], q[2]);
+        if (lat.kind[qi] != Cell::Fluid) continue;
+        lat.kind[idx] = Cell::Fluid;
+        lat.mk[idx] = lat.mk[qi];
+    }
     // Layers 1 .. n-1 outwards: the lattice planes within half a spacing (less a hair) of
     // the offsets, as the face-list slabs of a drawbox take them.
     if (s.layers > 1)

@@ -75,19 +75,24 @@ std::size_t fluid_count(const surge::CaseModel& m) {
 
 // Exact lattice count of the water. Rows z = j dp, j = 1..5 (the bed's layer takes j = 0,
 // the fill box ends at z = 0.05). Flat part: columns x = 0.01 .. 3.99, 399 x 5 = 1995 (the
-// left wall's layer takes x = 0). Beach (x = 4 + k dp, surface z_s = k dp / 10): the layer at
-// the face is the staircase of points inside the polygon whose lower neighbour is outside
-// (z - dp < z_s); water is above it, j - 1 >= k / 10, i.e. k = 0 .. 10 (j - 1): 1 + 11 + 21 +
-// 31 + 41 = 105 (the shoreline at x = 4.5). 2100 in all; the polygon's wet area over dp^2 is
-// 0.2125 / 1e-4 = 2125: the 25 missing cells are the half cell per dp of wet face the wall
-// layer stands for (bed and beach 4.5 m, left wall 0.05 m: 4.55 / 2 / dp = 227.5) less the
-// half cell over the top row (water surface 4.5 m: 225), on the lattice.
-constexpr std::size_t kWater = 1995 + 105;
+// left wall's layer takes x = 0). Beach (x = 4 + k dp, k = 0..50, surface z_s = k dp / 10):
+// the point first inside the face, j = ceil(k / 10), is (j - k / 10) dp above it, and the
+// layer is the points nearest the face, within dp/2 across the slope (0.5025 dp upright).
+// With k mod 10 = 0 or 5..9 that point is the layer and the water is j + 1 .. 5: 1 + 11 + 21 +
+// 31 + 41 = 105 over the beach. With k mod 10 = 1..4 it is 0.6-0.9 dp above the face: water,
+// and the layer is the point below it, under the face: 4 more in each of the groups k =
+// 1..4, 11..14, 21..24, 31..34 (at k = 41..44 that point is on the top row, no water above
+// it to join: it stays wall). The polygon's wet area over dp^2 is 0.2125 / 1e-4 = 2125; 2116
+// is 0.42 % short, within the 0.5 % (with the layer first inside each face, 2100:
+// 1.2 % short).
+constexpr std::size_t kWater = 1995 + 105 + 16;
+constexpr double kWetAreaCells = 2125;
 
 TEST(FacePrismFlume, WaterFillsTheWetPolygonToItsFullDepth) {
     surge::gencase::GenStats st;
     const auto m = gen(surge::test::read_file(case_file()), &st);
     EXPECT_EQ(fluid_count(m), kWater);
+    EXPECT_NEAR(double(fluid_count(m)), kWetAreaCells, 0.005 * kWetAreaCells);
     // The log says where Surge differs from GenCase's one layer.
     bool noted = false;
     for (const auto& n : st.notes)
@@ -135,6 +140,11 @@ TEST(FacePrismFlume, BedLayerAtTheFaceAndTheExtraLayersOutside) {
     // starts at z = 0.03; below the face the extra layers reach 2.5 dp across the slope
     // (z = 0.01 and 0.00, 1.0 and 2.0 dp under the face, 0.995 and 1.99 dp across it).
     EXPECT_EQ(column(420), (std::vector<long>{0, 1, 2}));
+    // At x = 4.02 (surface z = 0.002) the point first inside the face, z = 0.01, is 0.8 dp
+    // above it: water; the layer nearest the face is z = 0, 0.2 dp under it, and the two
+    // more below (1.2 and 2.2 dp under the face, 1.19 and 2.19 dp across it).
+    EXPECT_EQ(column(402), (std::vector<long>{-2, -1, 0}));
+    EXPECT_TRUE(points(m, false).count({402, 1}));
     // The bed-beach corner is closed: x = 4, z = 0 and the two layers under it.
     EXPECT_EQ(column(400), (std::vector<long>{-2, -1, 0}));
 }
