@@ -1,0 +1,86 @@
+// Two of the DualSPHysics-style case files of issue 16 (tests/gencase/cases/) through gencase
+// and a short run, in the default suite:
+//  - CaseFlumePrism_Def.xml: a flume drawn the DualSPHysics way, a face-mode drawprism
+//    whose polygon is the wet region (bed, a 1:10 beach, a masked lid). Still water,
+//    initialised hydrostatically, must stay still and inside: after 0.1 s every fluid
+//    particle is still there (none excluded), above the bed and the beach, and the fastest
+//    moves at under 0.05 m/s. A wall that let the water through would show the fall's
+//    g t = 1 m/s at 0.1 s; the run gives 0.017 m/s (measured), the start-up of a
+//    weakly compressible tank.
+//  - CaseDambreakMdbc_Def.xml: an mDBC dam break with DualSPHysics' <normals> block. Surge
+//    computes the normals from the geometry instead (a note says so), so the run with the
+//    block and the run without it are the same run, bit for bit; and the column has
+//    collapsed: its front has left the column's 0.3 m by 0.1 s.
+#include "solitary_wave_check.hpp"
+#include "surge/core/case_model.hpp"
+#include "surge/post/parts.hpp"
+#include "test_support.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+
+using namespace surge;
+
+namespace {
+std::filesystem::path case_xml(const char* name) { return test::source_dir() / "tests/gencase/cases" / name; }
+}  // namespace
+
+TEST(DsphStyleCases, FacePrismFlumeHoldsItsStillWater) {
+    test::TempDir d;
+    const auto c = test::gencase_and_run_file(d.path(), case_xml("CaseFlumePrism_Def.xml"), "--tmax 0.1 --tout 0.1 --threads 2");
+    const post::RunFolder run(c);
+    ASSERT_EQ(run.part_files().size(), 2u);
+    const post::Part last = run.read(1);
+    ASSERT_GT(last.time, 0.099);
+    std::size_t fluid = 0;
+    double lowest = 1e9, fastest = 0;
+    for (std::size_t i = 0; i < last.size(); ++i) {
+        if (last.type[i] != ParticleType::Fluid) continue;
+        ++fluid;
+        const double x = last.pos[3 * i], z = last.pos[3 * i + 2];
+        const double bed = x < 4 ? 0.0 : 0.1 * (x - 4);
+        lowest = std::min(lowest, z - bed);
+        EXPECT_GT(x, 0.0);
+        fastest = std::max(fastest, std::hypot(double(last.vel[3 * i]), double(last.vel[3 * i + 2])));
+    }
+    std::cout << "face-prism flume at " << last.time << " s: " << fluid << " fluid particles, lowest "
+              << lowest << " m above the bed, fastest " << fastest << " m/s\n";
+    EXPECT_EQ(fluid, 2116u);   // tests/gencase/test_gencase_face_prism.cpp
+    EXPECT_GT(lowest, 0.0025); // a quarter dp: they start at least half a dp above the face
+    EXPECT_LT(fastest, 0.05);
+}
+
+TEST(DsphStyleCases, DamBreakWithANormalsBlockRunsAsWithout) {
+    const std::string xml = test::read_file(case_xml("CaseDambreakMdbc_Def.xml"));
+    const auto a = xml.find("<normals", xml.find("</geometry>")), b = xml.find("</normals>");   // the element, not the comment
+    ASSERT_NE(a, std::string::npos);
+    ASSERT_NE(b, std::string::npos);
+    // Without the block, its lines kept as blank lines so that the rest keeps its line numbers.
+    const std::string block = xml.substr(a, b + 10 - a);
+    const std::string blank(std::count(block.begin(), block.end(), '\n'), '\n');
+    test::TempDir with, without;
+    std::ofstream(with.path() / "CaseDambreakMdbc_Def.xml") << xml;
+    std::ofstream(without.path() / "CaseDambreakMdbc_Def.xml") << xml.substr(0, a) + blank + xml.substr(b + 10);
+    const std::string args = "--tmax 0.1 --tout 0.1 --threads 2";
+    const post::RunFolder r1(test::gencase_and_run_file(with.path(), with.path() / "CaseDambreakMdbc_Def.xml", args));
+    const post::RunFolder r2(test::gencase_and_run_file(without.path(), without.path() / "CaseDambreakMdbc_Def.xml", args));
+    ASSERT_EQ(r1.part_files().size(), 2u);
+    ASSERT_EQ(r2.part_files().size(), 2u);
+    const post::Part p1 = r1.read(1), p2 = r2.read(1);
+    ASSERT_GT(p1.time, 0.099);
+    EXPECT_EQ(p1.time, p2.time);
+    EXPECT_EQ(p1.id, p2.id);
+    EXPECT_EQ(p1.pos, p2.pos);
+    EXPECT_EQ(p1.vel, p2.vel);
+    EXPECT_EQ(p1.rho, p2.rho);
+    double front = 0;
+    std::size_t fluid = 0;
+    for (std::size_t i = 0; i < p1.size(); ++i)
+        if (p1.type[i] == ParticleType::Fluid) front = std::max(front, p1.pos[3 * i]), ++fluid;
+    std::cout << "mDBC dam break with <normals>: " << fluid << " fluid particles, front at x = " << front << " m at "
+              << p1.time << " s\n";
+    EXPECT_GT(front, 0.3 + 0.02);   // beyond the column's 0.3 m by more than dp
+}
