@@ -188,6 +188,40 @@ MotionSegment read_segment(CaseXml& x, const Elem* s, int& id, int& next) {
     }
     return seg;
 }
+
+// begin@finish (DualSPHysics: the time the motion ends; the object then stays where it is):
+// the chain of segments from the first, loops included, is written out in the order it runs
+// up to `finish`, the segment running then cut there, and a final mvnull holds the object.
+// The segments keep their running values (velprev, phaseprev) as the chain passes them, so
+// up to `finish` the motion is the same. A chain that ends before `finish` is left as it is.
+constexpr std::size_t kMaxUnrolled = 100000;
+
+void end_motion_at(const CaseXml& x, const Elem* where, MotionGroup& g, double finish) {
+    std::vector<MotionSegment> out;
+    double t = 0;
+    for (int i = g.first; i >= 0;) {
+        MotionSegment s = g.segments[std::size_t(i)];
+        const bool forever = s.duration <= 0;
+        if (forever || t + s.duration >= finish) {
+            s.duration = finish - t;
+            out.push_back(s);
+            MotionSegment hold;
+            hold.kind = "mvnull";
+            out.push_back(hold);
+            for (std::size_t k = 0; k < out.size(); ++k) out[k].next = k + 1 < out.size() ? int(k + 1) : -1;
+            g.segments = std::move(out);
+            g.first = 0;
+            return;
+        }
+        t += s.duration;
+        out.push_back(s);
+        if (out.size() > kMaxUnrolled)
+            fail(x.ctx, where, "finish is more than " + std::to_string(kMaxUnrolled) +
+                                   " motion segments away (expected a finish within the chain's first loops)");
+        i = g.segments[std::size_t(i)].next;
+    }
+    // The chain ends (the object stops) before finish: nothing to cut.
+}
 }  // namespace
 
 void read_motion(CaseXml& x, const Elem* e, CaseModel& m) {
@@ -197,7 +231,8 @@ void read_motion(CaseXml& x, const Elem* e, CaseModel& m) {
         g.ref = attr_int(x.ctx, o, "ref", 0);
         g.mkbounds = {g.ref};
         int begin_id = -1;
-        double start = 0;
+        double start = 0, finish = -1;   // begin@finish: absolute time the motion ends (< 0: none)
+        const Elem* finish_elem = nullptr;
         std::map<int, int> index_of;  // segment id -> index
         std::vector<int> next_ids;
         // mvfile and mvpredef: DualSPHysics' older names of mvrectfile.
@@ -209,9 +244,12 @@ void read_motion(CaseXml& x, const Elem* e, CaseModel& m) {
                          if (std::string(s->Name()) == "begin") {
                              begin_id = attr_int(x.ctx, s, "mov", -1);
                              start = attr_double(x.ctx, s, "start", 0);
-                             if (has_attr(s, "finish"))
-                                 x.warnings.push_back("motion ref " + std::to_string(g.ref) +
-                                                      ": begin@finish ignored");
+                             if (has_attr(s, "finish")) {
+                                 finish = attr_double(x.ctx, s, "finish", 0);
+                                 if (!(finish > start))
+                                     fail(x.ctx, s, "finish must be later than start (the time the motion ends, s)");
+                                 finish_elem = s;
+                             }
                              return;
                          }
                          int id = -1, next = -1;
@@ -247,6 +285,7 @@ void read_motion(CaseXml& x, const Elem* e, CaseModel& m) {
             g.segments.insert(g.segments.begin(), w);
             g.first = 0;
         }
+        if (finish_elem) end_motion_at(x, finish_elem, g, finish);
         m.motions.push_back(g);
     });
 }

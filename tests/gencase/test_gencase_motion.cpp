@@ -239,3 +239,38 @@ TEST(GencaseMotion, CheckListsTheFileMotionsAsUsed) {
     EXPECT_NE(r.output.find("used differently  casedef/motion/objreal/mvpathfile/movecenter  -- true (Surge's default)"),
               std::string::npos) << r.output;
 }
+
+// begin@finish, the time the motion ends (DualSPHysics): the chain is written out as it runs
+// up to finish, loops included, the running segment cut there, and an mvnull then holds the
+// object where it is. Here: start 0.1 s, a 0.1 s mvrect at 1 m/s looping on itself, finish
+// 0.35 s: a wait of 0.1 s, two whole passes and half of one, 0.25 m in all, then still.
+TEST(GencaseMotion, BeginFinishEndsTheMotionWhereItIs) {
+    surge::test::TempDir d;
+    const auto s = segments(d, R"(<begin mov="1" start="0.1" finish="0.35" />
+    <mvrect id="1" duration="0.1" next="1"><vel x="1" y="0" z="0" /></mvrect>)");
+    ASSERT_EQ(s.size(), 5u);
+    const std::vector<std::string> kinds = {"wait", "mvrect", "mvrect", "mvrect", "mvnull"};
+    const std::vector<double> durations = {0.1, 0.1, 0.1, 0.05, 0};
+    double moved = 0, t = 0;
+    for (std::size_t i = 0; i < s.size(); ++i) {
+        EXPECT_EQ(s[i].kind, kinds[i]) << i;
+        EXPECT_NEAR(s[i].duration, durations[i], 1e-12) << i;
+        EXPECT_EQ(s[i].next, i + 1 < s.size() ? int(i + 1) : -1) << i;
+        if (s[i].kind == "mvrect") moved += s[i].velocity.x() * s[i].duration;
+        t += s[i].duration;
+    }
+    EXPECT_NEAR(moved, 0.25, 1e-12);
+    EXPECT_NEAR(t, 0.35, 1e-12);
+    // A chain that ends before finish is left as it is.
+    surge::test::TempDir d2;
+    const auto early = segments(d2, R"(<begin mov="1" start="0" finish="5" />
+    <mvrect id="1" duration="0.1"><vel x="1" y="0" z="0" /></mvrect>)");
+    ASSERT_EQ(early.size(), 1u);
+    EXPECT_EQ(early[0].next, -1);
+    // finish must come after start; the error names its line and element.
+    surge::test::TempDir d3;
+    const std::string e = error_of(d3, R"(<begin mov="1" start="0.5" finish="0.5" />
+    <mvrect id="1" duration="0.1"><vel x="1" y="0" z="0" /></mvrect>)");
+    EXPECT_NE(e.find("<begin>"), std::string::npos) << e;
+    EXPECT_NE(e.find("finish must be later than start"), std::string::npos) << e;
+}
