@@ -11,8 +11,15 @@
 //    computes the normals from the geometry instead (a note says so), so the run with the
 //    block and the run without it are the same run, bit for bit; and the column has
 //    collapsed: its front has left the column's 0.3 m by 0.1 s.
+//  - CaseBoulderChrono_Def.xml: a concrete boulder (relativeweight 2.015) on the bed of
+//    still water, its contacts written as DualSPHysics 5.4 does for Chrono. The body's Kfric
+//    and Sfric win over its property's, the restitution comes from the property; the
+//    boulder rests: after 0.2 s it has moved less than dp/10 (without contacts it would
+//    have fallen g t^2 / 2 = 0.2 m), and the bed carries what the water does not, fluid_fz
+//    + contact_fz = m g within 1 % (at rest the forces balance its weight).
 #include "solitary_wave_check.hpp"
 #include "surge/core/case_model.hpp"
+#include "surge/post/csv_table.hpp"
 #include "surge/post/parts.hpp"
 #include "test_support.hpp"
 
@@ -83,4 +90,31 @@ TEST(DsphStyleCases, DamBreakWithANormalsBlockRunsAsWithout) {
     std::cout << "mDBC dam break with <normals>: " << fluid << " fluid particles, front at x = " << front << " m at "
               << p1.time << " s\n";
     EXPECT_GT(front, 0.3 + 0.02);   // beyond the column's 0.3 m by more than dp
+}
+
+TEST(DsphStyleCases, ChronoBoulderRestsOnTheBed) {
+    test::TempDir d;
+    const auto c = test::gencase_and_run_file(d.path(), case_xml("CaseBoulderChrono_Def.xml"), "--threads 2");
+    const post::RunFolder run(c);
+    ASSERT_EQ(run.config().floatings.size(), 1u);
+    const FloatingBody& b = run.config().floatings[0];
+    EXPECT_EQ(b.name, "boulder");
+    EXPECT_EQ(b.kfric, 0.55);
+    EXPECT_EQ(b.sfric, 0.65);
+    EXPECT_EQ(b.restitution, 0.2);
+    EXPECT_TRUE(run.config().contact.collisions);
+    const post::CsvTable t = post::read_csv_table(c / "out/floating.csv");
+    ASSERT_GE(t.rows.size(), 4u);
+    const auto& first = t.rows.front();
+    const auto& last = t.rows.back();
+    const std::size_t tc = t.column("time"), cx = t.column("cx"), cz = t.column("cz"), mass = t.column("mass"),
+                      ffz = t.column("fluid_fz"), cfz = t.column("contact_fz");
+    ASSERT_GT(*last[tc], 0.19);
+    const double moved = std::hypot(*last[cx] - *first[cx], *last[cz] - *first[cz]);
+    const double weight = *last[mass] * 9.81;
+    std::cout << "chrono boulder at " << *last[tc] << " s: moved " << moved << " m; fluid_fz " << *last[ffz]
+              << " N/m, contact_fz " << *last[cfz] << " N/m, weight " << weight << " N/m\n";
+    EXPECT_LT(moved, 0.001);
+    EXPECT_NEAR(*last[ffz] + *last[cfz], weight, 0.01 * weight);
+    EXPECT_GT(*last[cfz], 0.0);
 }
