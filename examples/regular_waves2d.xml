@@ -2,9 +2,9 @@
 <!-- Regular waves from a piston with a damping zone at the far end (issue 16: the wavemaker
      and damping validation), the way DualSPHysics' wave examples are written:
      execution/special/wavepaddles/piston and execution/special/damping/dampingzone.
-     Still water d = 0.1 m, T = 0.64 s (kd = 1.21, L = 0.52 m), H = 0.04 m made with
+     Still water d = 0.1 m, T = 0.64 s (kd = 1.185, L = 0.53 m), H = 0.04 m made with
      waveorder 2 (Madsen 1971), dp = 4 mm: H/dp = 10, the coarsest resolution the issue
-     allows. The wave is steep (kH/2 = 0.24, Stokes' second harmonic is 18 % of the first),
+     allows. The wave is steep (kH/2 = 0.24, the steady wave's second harmonic is 25 % of its first),
      which is why the second-order paddle motion matters.
      Piston face (real surface) at x = 0.1 m; end wall at x = 1.7 m; the damping zone
      grows from x = 0.85 m (1.45 L before the wall) to full strength (redumax 10, the
@@ -122,11 +122,48 @@
                     <point0 x="0.48" y="0.0" z="0" />
                     <point2 x="0.48" y="0.0" z="0.18" />
                 </swl>
-                <!-- an array 0.2-0.68 m from the piston face every 0.02 m (x = 0.30-0.78, 25
-                     gauges): a wave this steep exchanges energy between its harmonics along the
-                     flume with a period of about 0.5 m, so its height at one gauge depends on
-                     where the gauge stands; the array spans one such period
+                <!-- an array every 0.02 m from 0.06 to 0.76 m from the piston face (x = 0.16-0.86,
+                     36 gauges): a wave this steep exchanges energy between its harmonics along
+                     the flume with a period of about 0.5 m, so its height at one gauge depends
+                     on where the gauge stands. The validation takes the 25 gauges a0.30-a0.78
+                     (0.2-0.68 m from the face, one such period, clear of the paddle's local
+                     waves) for its means and reports every one
                      (tests/validation/test_wavemaker_validation.cpp, docs/waves.md) -->
+                <swl name="a0.16">
+                    <pointdp coefdp="0.25" />
+                    <point0 x="0.16" y="0.0" z="0" />
+                    <point2 x="0.16" y="0.0" z="0.18" />
+                </swl>
+                <swl name="a0.18">
+                    <pointdp coefdp="0.25" />
+                    <point0 x="0.18" y="0.0" z="0" />
+                    <point2 x="0.18" y="0.0" z="0.18" />
+                </swl>
+                <swl name="a0.20">
+                    <pointdp coefdp="0.25" />
+                    <point0 x="0.20" y="0.0" z="0" />
+                    <point2 x="0.20" y="0.0" z="0.18" />
+                </swl>
+                <swl name="a0.22">
+                    <pointdp coefdp="0.25" />
+                    <point0 x="0.22" y="0.0" z="0" />
+                    <point2 x="0.22" y="0.0" z="0.18" />
+                </swl>
+                <swl name="a0.24">
+                    <pointdp coefdp="0.25" />
+                    <point0 x="0.24" y="0.0" z="0" />
+                    <point2 x="0.24" y="0.0" z="0.18" />
+                </swl>
+                <swl name="a0.26">
+                    <pointdp coefdp="0.25" />
+                    <point0 x="0.26" y="0.0" z="0" />
+                    <point2 x="0.26" y="0.0" z="0.18" />
+                </swl>
+                <swl name="a0.28">
+                    <pointdp coefdp="0.25" />
+                    <point0 x="0.28" y="0.0" z="0" />
+                    <point2 x="0.28" y="0.0" z="0.18" />
+                </swl>
                 <swl name="a0.30">
                     <pointdp coefdp="0.25" />
                     <point0 x="0.30" y="0.0" z="0" />
@@ -251,6 +288,26 @@
                     <pointdp coefdp="0.25" />
                     <point0 x="0.78" y="0.0" z="0" />
                     <point2 x="0.78" y="0.0" z="0.18" />
+                </swl>
+                <swl name="a0.80">
+                    <pointdp coefdp="0.25" />
+                    <point0 x="0.80" y="0.0" z="0" />
+                    <point2 x="0.80" y="0.0" z="0.18" />
+                </swl>
+                <swl name="a0.82">
+                    <pointdp coefdp="0.25" />
+                    <point0 x="0.82" y="0.0" z="0" />
+                    <point2 x="0.82" y="0.0" z="0.18" />
+                </swl>
+                <swl name="a0.84">
+                    <pointdp coefdp="0.25" />
+                    <point0 x="0.84" y="0.0" z="0" />
+                    <point2 x="0.84" y="0.0" z="0.18" />
+                </swl>
+                <swl name="a0.86">
+                    <pointdp coefdp="0.25" />
+                    <point0 x="0.86" y="0.0" z="0" />
+                    <point2 x="0.86" y="0.0" z="0.18" />
                 </swl>
                 <swl name="x1.2">
                     <pointdp coefdp="0.25" />

@@ -24,9 +24,10 @@ G = 9.81
 
 def solve(d, period, height, n=24, steps=30):
     w = 2 * np.pi / period
-    k0 = w * w / G
+    k0 = max(w * w / G, w / np.sqrt(G * d))   # Newton on w^2 = g k tanh(k d), from above
     for _ in range(100):
-        k0 = w * w / (G * np.tanh(k0 * d))
+        f = G * k0 * np.tanh(k0 * d) - w * w
+        k0 -= f / (G * np.tanh(k0 * d) + G * k0 * d / np.cosh(k0 * d) ** 2)
     m = np.arange(n + 1)
     j = np.arange(1, n + 1)
 
@@ -69,9 +70,17 @@ def solve(d, period, height, n=24, steps=30):
 
 def main():
     if len(sys.argv) != 4:
-        sys.exit("usage: stream_function_wave.py DEPTH PERIOD HEIGHT")
-    d, period, height = (float(a) for a in sys.argv[1:])
+        sys.exit("usage: stream_function_wave.py DEPTH PERIOD HEIGHT (m, s, m)")
+    try:
+        d, period, height = (float(a) for a in sys.argv[1:])
+    except ValueError:
+        sys.exit("stream_function_wave.py: DEPTH, PERIOD and HEIGHT must be numbers (got " + " ".join(sys.argv[1:]) + ")")
+    if not (d > 0 and period > 0 and height > 0):
+        sys.exit("stream_function_wave.py: DEPTH, PERIOD and HEIGHT must be positive")
     k, k0, crest, trough, amps, res = solve(d, period, height)
+    if not np.isfinite(res) or res > 1e-9:
+        sys.exit(f"stream_function_wave.py: Newton did not converge (residual {res:.1e}): the wave may be "
+                 "beyond the highest one, or need smaller height steps")
     print(f"k = {k:.4f} rad/m (linear {k0:.4f}, {100 * (k / k0 - 1):+.2f} %), wavelength {2 * np.pi / k:.4f} m")
     print(f"crest {crest:.5f} m, trough {trough:.5f} m about the still level; residual {res:.1e}")
     for p, a in enumerate(amps, 1):

@@ -221,9 +221,12 @@ add_test(NAME scripts.csv_headers.finds_bad
 
 # stream_function_wave.py: at small height the wave of all orders is Stokes' second-order
 # one, whose second harmonic is a_2 = k a^2 / 4 (3 - s^2) / s^3, s = tanh(kd): 4.8098e-05 m
-# for H = 0.004 m, T = 0.64 s, d = 0.1 m (k = 11.851 1/m, by hand); the third-order
-# correction is (ka)^2 ~ 6e-4 of it. And the steep wave whose values
-# tests/validation/test_wavemaker_validation.cpp holds (H = 0.04 m).
+# for H = 0.004 m, T = 0.64 s, d = 0.1 m (k = 11.851 1/m, by hand); higher orders change it
+# by (ka)^2 ~ 6e-4. The check "a_2 = 4.80" asks the script for 4.8000-4.8099e-05, i.e.
+# Stokes' value within 0.2 %. And the steep wave whose values
+# tests/validation/test_wavemaker_validation.cpp holds (H = 0.04 m): a pin of the script's
+# output, which Fenton's (1985) fifth-order Stokes theory confirms to 0.3 % (k 11.510 1/m,
+# 2 a_1 / H 0.9265).
 add_test(NAME scripts.stream_function_wave.stokes_limit
          COMMAND ${check} --stdout-has "a_2 = 4.80" --stdout-has "2 a_1 / H = 0.999"
                  -- ${SURGE_SCRIPTS_PYTHON} ${scripts}/stream_function_wave.py 0.1 0.64 0.004)

@@ -13,20 +13,28 @@
 //    part of the wave.
 //  - The damping zone leaves a reflected wave below 10 % of the incident one (the issue's
 //    figure); without it the end wall reflects all of it.
-// The steep wave does not keep one height along the flume: its harmonics exchange energy
-// with a period of about 0.5 m (measured with gauges every 0.02 m: the height at one gauge
-// runs from -5 % to +8 % of H, the first harmonic from -11 % to -5 %, in phase opposition to
-// the second and third), as a wave made by a paddle whose motion is right to second order
-// only does when third-order terms (kH/2)^2 ~ 6 % are not small. The height at one gauge
-// then says where the gauge stands in that exchange, not how good the wavemaker is. So the
-// steep case is measured with an array of 25 gauges spanning one period (examples/
-// regular_waves2d.xml, a0.30-a0.78): the mean of their heights against H, and the incident
-// first harmonic and wavenumber fitted over the whole array against the steady wave of
-// height H in this water computed to all orders (the stream-function wave of Rienecker &
-// Fenton 1981, zero mean mass flux as in a closed flume: scripts/stream_function_wave.py
-// 0.1 0.64 0.04 gives k = 11.505 rad/m, 2.9 % below the linear 11.851, and 2 a_1 = 0.9237 H).
-// Each of those two is asked to lie nearer the stream-function value than the linear one:
-// within half their distance.
+// The steep wave does not keep one height along the flume: measured with gauges every
+// 0.02 m (the example's array, 0.06-0.76 m from the face), the height at one gauge runs from
+// -5 % to +8 % of H and the first harmonic from -11 % to -5 %, in phase opposition to the
+// second and third harmonics, with a period of about 0.5 m. Free harmonics beating against
+// the bound ones do that; a free second harmonic of that size is a second-order error of the
+// wavemaking, and both paddle orders give the same wave here (Madsen's correction is 0.3 %
+// of the stroke at this kd), so it is not what Madsen's term removes. Whether it comes from
+// what Madsen's theory leaves out (the local modes' second-order part, Schaffer 1996) or from
+// the SPH paddle is not settled; nor does the observed period match the 0.385 m beat of a
+// free second harmonic against the bound one, 2 pi / (k(2w) - 2k). So:
+//  - SecondOrderPistonSteepWaveHeightAtEveryGauge holds each gauge of the array to the
+//    issue's 5 %: it fails (up to +7.1 %), the miss stays visible;
+//  - SecondOrderPistonSteepWave and FirstOrderPistonSteepWave measure what the wave is on
+//    average over one period (the 25 gauges a0.30-a0.78, 0.2-0.68 m from the face): the mean
+//    of their heights within 5 % of H; the incident first harmonic and the wavenumber fitted
+//    over the array (Mansard & Funke) against the steady wave of height H in this water
+//    computed to all orders (the stream-function wave of Rienecker & Fenton 1981, zero mean
+//    mass flux as in a closed flume: scripts/stream_function_wave.py 0.1 0.64 0.04 gives
+//    k = 11.505 rad/m, 2.9 % below the linear 11.851, and 2 a_1 = 0.9237 H; Fenton's 1985
+//    fifth-order Stokes theory gives 11.510 and 0.9265), each nearer the stream-function
+//    value than the linear one (within half their distance), so that the test says which
+//    theory the wave follows; and the reflection below 10 %.
 // A flap (examples/flap_waves2d.xml) makes the mild case's wave, hinged on the bed, with the
 // same criteria. And an irregular sea (examples/irregular_waves2d.xml), its Hm0 at two gauges
 // against the linear sea the paddle is driven for (the last test).
@@ -57,7 +65,8 @@ struct WaveCase {
     std::vector<std::string> gauges;   // swl gauge names "xX", X the gauge's x
 };
 const WaveCase kSteep{0.1, 0.64, 4.5, 8.0, {"x0.35", "x0.4", "x0.48"}};
-// The steep case's array: 25 gauges a0.30 ... a0.78, 0.2-0.68 m from the piston face.
+// The steep case's array: 25 gauges a0.30 ... a0.78, 0.2-0.68 m from the piston face (the
+// example has 36, a0.16 ... a0.86).
 std::vector<std::string> steep_array() {
     std::vector<std::string> names;
     for (int i = 0; i < 25; ++i) {
@@ -144,7 +153,8 @@ std::filesystem::path run_variant(const char* env, const test::TempDir& d, const
 // The steep case over its array (see the top): the mean of the 25 gauges' heights within 5 %
 // of H; the incident first harmonic and the wavenumber fitted over the array (Mansard &
 // Funke) within half the distance between the stream-function and the linear values; the
-// reflection below 10 %. The single gauges' heights are reported, not asked.
+// reflection below 10 %. The single gauges' heights are reported here and asked by
+// SecondOrderPistonSteepWaveHeightAtEveryGauge.
 void expect_steep_array_targets(const std::filesystem::path& c) {
     const std::vector<post::WaveRecord> g = read_records(c, steep_array());
     ASSERT_GE(g[0].t.size(), 1000u) << c << ": gauge records too short";
@@ -180,6 +190,18 @@ void expect_steep_array_targets(const std::filesystem::path& c) {
 TEST(WavemakerValidation, SecondOrderPistonSteepWave) {
     test::TempDir d;
     expect_steep_array_targets(run_variant("SURGE_REGULAR_WAVES_CASE", d, "regular_waves2d.xml", "", ""));
+}
+
+// The figure at every gauge of the array (see the top): the steep wave misses it
+// where its harmonics add up (+7.1 % at 0.20 m from the face, measured). The same run as
+// SecondOrderPistonSteepWave (SURGE_REGULAR_WAVES_CASE).
+TEST(WavemakerValidation, SecondOrderPistonSteepWaveHeightAtEveryGauge) {
+    test::TempDir d;
+    const auto c = run_variant("SURGE_REGULAR_WAVES_CASE", d, "regular_waves2d.xml", "", "");
+    for (const post::WaveRecord& r : read_records(c, steep_array())) {
+        const double h = post::mean_wave_height(r, kSteep.t0, kSteep.t1);
+        EXPECT_NEAR(h, kH, 0.05 * kH) << "gauge " << r.x << " m from the face: " << 100 * (h / kH - 1) << " % of H";
+    }
 }
 
 // SURGE_REGULAR_WAVES_MILD_CASE=DIR: a finished run of examples/regular_waves2d_mild.xml (~26 min).

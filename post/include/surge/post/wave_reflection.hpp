@@ -8,8 +8,9 @@
 // K_r = a_R / a_I. The fit is singular when k (x_j - x_1) is a multiple of pi for every j:
 // keep the gauges 0.05-0.45 L apart.
 //
-// The wavenumber of a steep wave differs from the linear one (Stokes' amplitude dispersion:
-// ~7 % for kH/2 = 0.24 in kd = 1.2), and a wrong k turns part of the incident wave into an
+// The wavenumber of a steep wave differs from the linear one (amplitude dispersion: 2.9 %
+// for kH/2 = 0.24 in kd = 1.2 with no mean mass flux, as in a closed flume; 6 % with no mean
+// current), and a wrong k turns part of the incident wave into an
 // apparent reflected one. With three or more gauges fit_wavenumber finds the k that fits the
 // records best, as Mansard & Funke do.
 #pragma once
