@@ -99,7 +99,7 @@ struct Walker {
                 line(ln, use, false, what, "with its element");
             } else if (u.attrs.count({ln, ap})) {
                 line(ln, Use::Used, false, what, "");
-            } else if (unchecked || stopped) {
+            } else if (unchecked) {   // an element the reader did not reach: its attributes neither
                 line(ln, Use::Used, true, what, "");
             } else {
                 line(ln, Use::Ignored, false, what, "not read by Surge");

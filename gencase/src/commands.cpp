@@ -418,8 +418,8 @@ void cmd_drawfile(Env& env, const Elem* e, bool ply) {
     fs::path file = attr_str(e, "file");
     if (file.is_relative()) file = fs::path(env.x.ctx.dir) / file;
     // GenCase's advanced mode draws open surfaces (a bathymetry) down to a depth.
-    if (ply && attr_bool(env.x.ctx, e, "advanced", false))
-        fail(env.x.ctx, e, "PLY file '" + shown(attr_str(e, "file")) + "': advanced=\"true\" (GenCase's open-surface "
+    if (attr_bool(env.x.ctx, e, "advanced", false))
+        fail(env.x.ctx, e, std::string(what) + " file '" + shown(attr_str(e, "file")) + "': advanced=\"true\" (GenCase's open-surface "
                            "mode with <depth>) is not supported: Surge draws closed meshes (expected advanced=\"false\")");
     Transform local = Transform::Identity();
     Vec3 mv = Vec3::Zero(), ang = Vec3::Zero(), sc(1, 1, 1);
@@ -581,7 +581,7 @@ void run_commands(CaseXml& x, const CaseModel& m, double h, Lattice& lat, Geomet
         if (!finish_face_shell(lat, geo, s) || s.layers < 2) continue;
         std::ostringstream os;
         os << "drawprism (line " << s.line << "): the water is inside this face-mode prism: its layer at the faces is "
-           << "GenCase's one layer; the " << s.layers - 1 << " more Surge draws (" << s.layers
+           << "the lattice points nearest each face (GenCase's one layer); the " << s.layers - 1 << " more Surge draws (" << s.layers
            << " in all, 2h <= n dp) are outside the wet region";
         x.notes.push_back(os.str());
     }

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 namespace surge::gencase {
 
@@ -63,17 +64,20 @@ bool PrismFaces::visible_step(const Vec3& p, const Vec3& q, double eps) const {
     return !crossed || visible;  // no face found (rounding): drawn, as without a mask
 }
 
-PrismFaces::Depth PrismFaces::depth_under_drawn_face(const Vec3& p, double eps) const {
-    Depth best;
+PrismFaces::Depth PrismFaces::depth_under_crossed_face(const Vec3& p, const Vec3& q, double eps) const {
+    double tmin = std::numeric_limits<double>::infinity();
+    Depth out;
     for (std::size_t f = 0; f < faces_.size(); ++f) {
-        if (face_hidden_[f]) continue;
         const detail::Face& face = faces_[f];
-        const double d = -face.normal.dot(p - face.verts[0]);
-        if (d < -eps || d >= best.depth || !face.foot_inside(p, eps)) continue;
-        best.depth = std::max(d, 0.0);
-        best.normal = face.normal;
+        const double sp = face.normal.dot(p - face.verts[0]), sq = face.normal.dot(q - face.verts[0]);
+        if (sp > eps || sq <= eps) continue;  // the step does not go out through this plane
+        const double t = std::clamp(-sp / (sq - sp), 0.0, 1.0);
+        if (t >= tmin || !face.foot_inside(p + t * (q - p), eps)) continue;
+        tmin = t;
+        out = Depth{};
+        if (!face_hidden_[f]) out = Depth{std::max(-sp, 0.0), face.normal};
     }
-    return best;
+    return out;
 }
 
 std::vector<PrismSpec> PrismFaces::outer_slabs(double depth) const {
@@ -155,24 +159,42 @@ bool finish_face_shell(Lattice& lat, Geometry& geo, const FaceShell& s) {
     // face: on a face that is no lattice plane (a beach) they stand up to dp above it, dp/2
     // on average, and the water would lose half a cell per dp of such face (1.2 % of a
     // flume with a 1:10 beach over a ninth of its length). So a surface point more than
-    // dp/2 under its face whose inward neighbour (along the face normal's largest component)
-    // is water becomes water of that mk, and the slabs below put the wall on the face's
-    // other side, where the points nearest the face then are.
-    for (std::size_t idx : s.surface) {
-        if (lat.kind[idx] != s.pen.kind || lat.mk[idx] != s.pen.mk) continue;
-        const PrismFaces::Depth under = s.faces.depth_under_drawn_face(lat.position(idx), tol);
-        if (!(under.depth > 0.5 * dp + tol)) continue;
-        int axis = 0;
-        for (int a = 1; a < 3; ++a)
-            if (!(planar && a == 1) && std::abs(under.normal[a]) > std::abs(under.normal[axis])) axis = a;
-        auto q = lat.ijk(idx);
-        q[axis] -= under.normal[axis] > 0 ? 1 : -1;
-        if (q[axis] < 0 || q[axis] >= dims[axis]) continue;
-        const std::size_t qi = lat.index(q[0], q[1], q[2]);
-        if (lat.kind[qi] != Cell::Fluid) continue;
-        lat.kind[idx] = Cell::Fluid;
-        lat.mk[idx] = lat.mk[qi];
-    }
+    // dp/2 under the drawn face that its step out of the prism crosses, along an axis, and
+    // whose neighbour the other way is water, becomes water of that mk; the slabs below
+    // then put the wall on the face's other side, where the points nearest the face are.
+    // With one layer there are no slabs to do that: the layer stays.
+    if (s.layers > 1)
+        for (std::size_t idx : s.surface) {
+            if (lat.kind[idx] != s.pen.kind || lat.mk[idx] != s.pen.mk) continue;
+            const Vec3 p = lat.position(idx);
+            const auto c = lat.ijk(idx);
+            bool near = false;           // within dp/2 of a face one of its steps crosses
+            std::size_t water = SIZE_MAX;   // the water across from a face it is deeper under
+            for (int a = 0; a < 3; ++a) {
+                if (planar && a == 1) continue;
+                for (int d = -1; d <= 1; d += 2) {
+                    auto out = c, in = c;
+                    out[a] += d;
+                    in[a] -= d;
+                    if (out[a] < 0 || out[a] >= dims[a]) continue;
+                    const std::size_t oi = lat.index(out[0], out[1], out[2]);
+                    if (s.solid->contains(lat.position(oi), tol)) continue;   // not a step out of the prism
+                    const PrismFaces::Depth under = s.faces.depth_under_crossed_face(p, lat.position(oi), tol);
+                    if (!std::isfinite(under.depth)) continue;                  // out through a hidden face
+                    if (!(under.depth > 0.5 * dp + tol)) {
+                        near = true;
+                        continue;
+                    }
+                    if (in[a] < 0 || in[a] >= dims[a]) continue;
+                    const std::size_t ii = lat.index(in[0], in[1], in[2]);
+                    if (lat.kind[ii] == Cell::Fluid) water = ii;
+                }
+            }
+            const bool convert = !near && water != SIZE_MAX;
+            if (!convert) continue;
+            lat.kind[idx] = Cell::Fluid;
+            lat.mk[idx] = lat.mk[water];
+        }
     // Layers 1 .. n-1 outwards: the lattice planes within half a spacing (less a hair) of
     // the offsets, as the face-list slabs of a drawbox take them.
     if (s.layers > 1)

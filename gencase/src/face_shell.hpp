@@ -33,14 +33,15 @@ public:
     // Does the step from an inside lattice point to its outside neighbour leave through a
     // drawn face? The first face it crosses decides (at an edge: drawn if either is).
     bool visible_step(const Vec3& inside, const Vec3& outside, double eps) const;
-    // The drawn face nearest to a point inside the prism, among those whose plane's foot of
-    // the point lies on the face: the point's depth under it (>= 0) and its outward normal.
-    // depth is infinite when there is none.
+    // The face the step from an inside lattice point to its outside neighbour leaves
+    // through (the first it crosses), when that face is drawn: the inside point's depth
+    // under its plane (>= 0) and its outward normal; depth infinite when the step leaves
+    // through no drawn face.
     struct Depth {
         double depth = std::numeric_limits<double>::infinity();
         Vec3 normal{0, 0, 0};
     };
-    Depth depth_under_drawn_face(const Vec3& inside, double eps) const;
+    Depth depth_under_crossed_face(const Vec3& inside, const Vec3& outside, double eps) const;
     // Prisms covering `depth` outside each drawn face: a slab per face, a mitred block at
     // each convex edge between drawn sides, the sides' slabs reaching over the drawn caps'.
     std::vector<PrismSpec> outer_slabs(double depth) const;

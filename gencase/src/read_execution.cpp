@@ -394,7 +394,7 @@ void read_chrono(CaseXml& x, const Elem* e, CaseModel& m) {
     if (!attr_bool(x.ctx, e, "active", true)) return;   // <chrono active="false">: none of it
     std::map<std::string, int> ids;   // chrono body id -> mkbound (-1 fixed, -2 moving, kMkList)
     std::vector<const Elem*> links;
-    std::vector<int> without_model, imposed;   // lines of bodies, for the notes
+    std::vector<int> without_model, imposed, switched_off;   // lines of bodies, for the notes
     for_children(x.ctx, e, {"savedata", "schemescale", "collisiondp", "distancedp", "collision", "bodyfixed",
                             "bodyfloating", "bodymoving", "link_hinge", "link_spheric", "link_linearspring",
                             "link_coulombdamping"},
@@ -407,7 +407,10 @@ void read_chrono(CaseXml& x, const Elem* e, CaseModel& m) {
                      } else if (n == "collision") {
                          read_collision(x, k, m);
                      } else if (n.rfind("body", 0) == 0) {
-                         if (!attr_bool(x.ctx, k, "active", true)) return;
+                         if (!attr_bool(x.ctx, k, "active", true)) {
+                             switched_off.push_back(k->GetLineNum());
+                             return;
+                         }
                          if (n != "bodymoving" && !has_attr(k, "modelfile")) without_model.push_back(k->GetLineNum());
                          if (has_attr(k, "imposefric") && attr_bool(x.ctx, k, "imposefric", false))
                              imposed.push_back(k->GetLineNum());
@@ -438,7 +441,11 @@ void read_chrono(CaseXml& x, const Elem* e, CaseModel& m) {
         for (int l : v) s += (s.empty() ? "" : ", ") + std::to_string(l);
         return s;
     };
-    if (!without_model.empty())
+    if (!switched_off.empty())
+        x.notes.push_back("chrono bodies switched off (line " + lines(switched_off) +
+                          "): their chrono settings (Kfric, Sfric, Restitution_Coefficient, id) are dropped; a "
+                          "floating body of casedef/floatings still floats and collides with the shape drawn for its mk");
+    if (!without_model.empty() && m.contact.collisions)
         x.notes.push_back("chrono bodies without modelfile (line " + lines(without_model) +
                           "): DualSPHysics gives them no contacts; Surge collides every floating and fixed body "
                           "with the shape drawn for its mk (docs/floating.md)");

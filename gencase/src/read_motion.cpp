@@ -233,6 +233,7 @@ void read_motion(CaseXml& x, const Elem* e, CaseModel& m) {
         int begin_id = -1;
         double start = 0, finish = -1;   // begin@finish: absolute time the motion ends (< 0: none)
         const Elem* finish_elem = nullptr;
+        bool begun = false;
         std::map<int, int> index_of;  // segment id -> index
         std::vector<int> next_ids;
         // mvfile and mvpredef: DualSPHysics' older names of mvrectfile.
@@ -242,12 +243,19 @@ void read_motion(CaseXml& x, const Elem* e, CaseModel& m) {
                       "mvpredef", "mvrotfile", "mvrotadvfile", "mvpathfile"},
                      [&](const Elem* s) {
                          if (std::string(s->Name()) == "begin") {
+                             // DualSPHysics lets an object begin several times; Surge runs one chain.
+                             if (begun)
+                                 fail(x.ctx, s, "a second <begin> in one objreal is not supported (expected one "
+                                                "begin: Surge runs one chain from one start)");
+                             begun = true;
                              begin_id = attr_int(x.ctx, s, "mov", -1);
                              start = attr_double(x.ctx, s, "start", 0);
-                             if (has_attr(s, "finish")) {
-                                 finish = attr_double(x.ctx, s, "finish", 0);
+                             // finish < 0 (DualSPHysics' default -1): no end.
+                             if (has_attr(s, "finish") && attr_double(x.ctx, s, "finish", -1) >= 0) {
+                                 finish = attr_double(x.ctx, s, "finish", -1);
                                  if (!(finish > start))
-                                     fail(x.ctx, s, "finish must be later than start (the time the motion ends, s)");
+                                     fail(x.ctx, s, "finish must be later than start (the time the motion ends, s; "
+                                                    "a negative finish: none)");
                                  finish_elem = s;
                              }
                              return;

@@ -427,3 +427,15 @@ TEST(GencaseErrors, AnStlNameTheSystemRefusesIsAMissingFile) {
         << o.out.substr(0, 400);
     EXPECT_LT(o.out.size(), 400u) << o.out.substr(0, 400);
 }
+
+// drawfilestl advanced="true" (GenCase's open-surface mode, as the template draws a
+// bathymetry) is refused on its line, as for drawfileply, instead of being drawn as a
+// closed mesh with the attribute silently ignored.
+TEST(GencaseErrors, StlAdvancedModeIsRefused) {
+    TempDir d;
+    const std::string stl = "                    <setmkbound mk=\"1\" />\n                    <drawfilestl file=\"cube.stl\" advanced=\"true\" />";
+    const std::string xml = small_case("0.02", kWalls + "\n" + stl + "\n" + kFluid);
+    const auto o = run_case(d, xml);
+    expect_error(o, (d / "case_Def.xml").string(), line_of(xml, "<drawfilestl"), "drawfilestl",
+                 "STL file 'cube.stl': advanced=\"true\" (GenCase's open-surface mode with <depth>) is not supported");
+}

@@ -273,4 +273,15 @@ TEST(GencaseMotion, BeginFinishEndsTheMotionWhereItIs) {
     <mvrect id="1" duration="0.1"><vel x="1" y="0" z="0" /></mvrect>)");
     EXPECT_NE(e.find("<begin>"), std::string::npos) << e;
     EXPECT_NE(e.find("finish must be later than start"), std::string::npos) << e;
+    // A negative finish is DualSPHysics' "none" (its default, -1).
+    surge::test::TempDir d4;
+    const auto none = segments(d4, R"(<begin mov="1" start="0" finish="-1" />
+    <mvrect id="1" duration="0.1" next="1"><vel x="1" y="0" z="0" /></mvrect>)");
+    ASSERT_EQ(none.size(), 1u);
+    EXPECT_EQ(none[0].next, 0);
+    // Several begins (DualSPHysics allows them) are refused, not half read.
+    surge::test::TempDir d5;
+    const std::string two = error_of(d5, R"(<begin mov="1" start="0" finish="0.5" /><begin mov="1" start="1" />
+    <mvrect id="1" duration="0.1"><vel x="1" y="0" z="0" /></mvrect>)");
+    EXPECT_NE(two.find("a second <begin> in one objreal is not supported"), std::string::npos) << two;
 }

@@ -475,8 +475,22 @@ TEST(GencaseReader, ChronoBodiesOfAnMkListAndSwitchedOff) {
     // A single mk keeps the id as its name; a switched-off body and a switched-off chrono
     // section give nothing, not even a refusal of what they hold.
     surge::test::TempDir d1;
-    const auto one = gen(d1, tank(floats, R"(<special><chrono><bodyfloating id="b4" mkbound="4" Kfric="0.2" />
+    surge::test::write_file(d1 / "c.xml", tank(floats, R"(<special><chrono><bodyfloating id="b4" mkbound="4" Kfric="0.2" />
         <bodyfloating id="b7" mkbound="7" Kfric="0.5" active="false" /></chrono></special>)"));
+    surge::gencase::GenStats st1;
+    const auto one = surge::gencase::generate_case((d1 / "c.xml").string(), {}, &st1);
+    bool off_note = false;
+    for (const auto& n : st1.notes)
+        off_note = off_note || (n.find("chrono bodies switched off (line 22)") != std::string::npos &&
+                                n.find("still floats and collides") != std::string::npos);
+    EXPECT_TRUE(off_note);
+    // With the contacts off, no note says the bodies collide.
+    surge::test::TempDir d3;
+    surge::test::write_file(d3 / "c.xml", tank(floats, R"(<special><chrono><collision activate="false" />
+        <bodyfloating id="b4" mkbound="4" /></chrono></special>)"));
+    surge::gencase::GenStats st3;
+    surge::gencase::generate_case((d3 / "c.xml").string(), {}, &st3);
+    for (const auto& n : st3.notes) EXPECT_EQ(n.find("without modelfile"), std::string::npos) << n;
     EXPECT_EQ(body(one, 4).name, "b4");
     EXPECT_EQ(body(one, 4).kfric, 0.2);
     EXPECT_EQ(body(one, 7).name, "");
