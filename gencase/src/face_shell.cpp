@@ -48,36 +48,36 @@ PrismFaces::PrismFaces(std::vector<Vec3> base, const Vec3& axis, bool planar, co
     }
 }
 
+template <class Fn>
+void PrismFaces::for_each_exit(const Vec3& p, const Vec3& q, double eps, Fn&& fn) const {
+    for (std::size_t f = 0; f < faces_.size(); ++f) {
+        const detail::Face& face = faces_[f];
+        const double sp = face.normal.dot(p - face.verts[0]), sq = face.normal.dot(q - face.verts[0]);
+        if (sp > eps || sq <= eps) continue;  // the step does not go out through this plane
+        const double t = std::clamp(-sp / (sq - sp), 0.0, 1.0);
+        if (face.foot_inside(p + t * (q - p), eps)) fn(f, t, std::max(-sp, 0.0));
+    }
+}
+
 bool PrismFaces::visible_step(const Vec3& p, const Vec3& q, double eps) const {
     double tmin = std::numeric_limits<double>::infinity();
     bool crossed = false, visible = false;
-    for (std::size_t f = 0; f < faces_.size(); ++f) {
-        const detail::Face& face = faces_[f];
-        const double sp = face.normal.dot(p - face.verts[0]), sq = face.normal.dot(q - face.verts[0]);
-        if (sp > eps || sq <= eps) continue;  // the step does not go out through this plane
-        const double t = std::clamp(-sp / (sq - sp), 0.0, 1.0);
-        if (!face.foot_inside(p + t * (q - p), eps)) continue;
+    for_each_exit(p, q, eps, [&](std::size_t f, double t, double) {
         if (t < tmin - 1e-9) tmin = t, visible = !face_hidden_[f];
         else if (t <= tmin + 1e-9) visible = visible || !face_hidden_[f];
         crossed = true;
-    }
+    });
     return !crossed || visible;  // no face found (rounding): drawn, as without a mask
 }
 
-PrismFaces::Depth PrismFaces::depth_under_crossed_face(const Vec3& p, const Vec3& q, double eps) const {
-    double tmin = std::numeric_limits<double>::infinity();
-    Depth out;
-    for (std::size_t f = 0; f < faces_.size(); ++f) {
-        const detail::Face& face = faces_[f];
-        const double sp = face.normal.dot(p - face.verts[0]), sq = face.normal.dot(q - face.verts[0]);
-        if (sp > eps || sq <= eps) continue;  // the step does not go out through this plane
-        const double t = std::clamp(-sp / (sq - sp), 0.0, 1.0);
-        if (t >= tmin || !face.foot_inside(p + t * (q - p), eps)) continue;
+double PrismFaces::depth_under_crossed_face(const Vec3& p, const Vec3& q, double eps) const {
+    double tmin = std::numeric_limits<double>::infinity(), depth = tmin;
+    for_each_exit(p, q, eps, [&](std::size_t f, double t, double d) {
+        if (t >= tmin) return;
         tmin = t;
-        out = Depth{};
-        if (!face_hidden_[f]) out = Depth{std::max(-sp, 0.0), face.normal};
-    }
-    return out;
+        depth = face_hidden_[f] ? std::numeric_limits<double>::infinity() : d;
+    });
+    return depth;
 }
 
 std::vector<PrismSpec> PrismFaces::outer_slabs(double depth) const {
@@ -179,9 +179,9 @@ bool finish_face_shell(Lattice& lat, Geometry& geo, const FaceShell& s) {
                     if (out[a] < 0 || out[a] >= dims[a]) continue;
                     const std::size_t oi = lat.index(out[0], out[1], out[2]);
                     if (s.solid->contains(lat.position(oi), tol)) continue;   // not a step out of the prism
-                    const PrismFaces::Depth under = s.faces.depth_under_crossed_face(p, lat.position(oi), tol);
-                    if (!std::isfinite(under.depth)) continue;                  // out through a hidden face
-                    if (!(under.depth > 0.5 * dp + tol)) {
+                    const double depth = s.faces.depth_under_crossed_face(p, lat.position(oi), tol);
+                    if (!std::isfinite(depth)) continue;                        // out through a hidden face
+                    if (!(depth > 0.5 * dp + tol)) {
                         near = true;
                         continue;
                     }
@@ -190,8 +190,7 @@ bool finish_face_shell(Lattice& lat, Geometry& geo, const FaceShell& s) {
                     if (lat.kind[ii] == Cell::Fluid) water = ii;
                 }
             }
-            const bool convert = !near && water != SIZE_MAX;
-            if (!convert) continue;
+            if (near || water == SIZE_MAX) continue;
             lat.kind[idx] = Cell::Fluid;
             lat.mk[idx] = lat.mk[water];
         }

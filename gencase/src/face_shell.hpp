@@ -34,20 +34,19 @@ public:
     // drawn face? The first face it crosses decides (at an edge: drawn if either is).
     bool visible_step(const Vec3& inside, const Vec3& outside, double eps) const;
     // The face the step from an inside lattice point to its outside neighbour leaves
-    // through (the first it crosses), when that face is drawn: the inside point's depth
-    // under its plane (>= 0) and its outward normal; depth infinite when the step leaves
-    // through no drawn face.
-    struct Depth {
-        double depth = std::numeric_limits<double>::infinity();
-        Vec3 normal{0, 0, 0};
-    };
-    Depth depth_under_crossed_face(const Vec3& inside, const Vec3& outside, double eps) const;
+    // through (the first it crosses): the inside point's depth under its plane (>= 0), or
+    // infinity when that face is hidden or the step crosses none.
+    double depth_under_crossed_face(const Vec3& inside, const Vec3& outside, double eps) const;
     // Prisms covering `depth` outside each drawn face: a slab per face, a mitred block at
     // each convex edge between drawn sides, the sides' slabs reaching over the drawn caps'.
     std::vector<PrismSpec> outer_slabs(double depth) const;
     bool planar() const { return planar_; }
 
 private:
+    // fn(face, t, depth) for each face whose plane the step p -> q leaves through at p + t (q -
+    // p) inside the face polygon; depth: p's distance under that plane.
+    template <class Fn>
+    void for_each_exit(const Vec3& p, const Vec3& q, double eps, Fn&& fn) const;
     std::vector<Vec3> base_;          // counter-clockwise seen from +axis
     Vec3 axis_;
     bool planar_;

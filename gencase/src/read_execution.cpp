@@ -412,7 +412,7 @@ void read_chrono(CaseXml& x, const Elem* e, CaseModel& m) {
                              return;
                          }
                          if (n != "bodymoving" && !has_attr(k, "modelfile")) without_model.push_back(k->GetLineNum());
-                         if (has_attr(k, "imposefric") && attr_bool(x.ctx, k, "imposefric", false))
+                         if (attr_bool(x.ctx, k, "imposefric", false))
                              imposed.push_back(k->GetLineNum());
                          Material mat;
                          if (has_attr(k, "Kfric")) mat.kfric = req_double(x.ctx, k, "Kfric");

@@ -251,8 +251,8 @@ void read_motion(CaseXml& x, const Elem* e, CaseModel& m) {
                              begin_id = attr_int(x.ctx, s, "mov", -1);
                              start = attr_double(x.ctx, s, "start", 0);
                              // finish < 0 (DualSPHysics' default -1): no end.
-                             if (has_attr(s, "finish") && attr_double(x.ctx, s, "finish", -1) >= 0) {
-                                 finish = attr_double(x.ctx, s, "finish", -1);
+                             finish = attr_double(x.ctx, s, "finish", -1);
+                             if (finish >= 0) {
                                  if (!(finish > start))
                                      fail(x.ctx, s, "finish must be later than start (the time the motion ends, s; "
                                                     "a negative finish: none)");

@@ -104,7 +104,6 @@ std::vector<Rule> make_rules() {
         {"execution/special/chrono/bodyfixed@modelnormal", Use::Ignored, "Surge's contact shapes are closed solids: no normals to invert"},
         {"execution/special/chrono/bodyfloating@imposefric", Use::Differs, chrono_imposefric_differs},
         {"execution/special/chrono/bodyfixed@imposefric", Use::Differs, chrono_imposefric_differs},
-
         {"execution/special/chrono/collision/contactmethod", Use::Differs,
          "0 (NSC) is Surge's rigid ODE contacts; 1 (SMC) also runs as rigid contacts, with a note"},
         {"execution/special/wavepaddles/piston_solitary/savemotion", Use::Ignored, "DualSPHysics' motion output; no effect in Surge"},
