@@ -10,5 +10,11 @@ target_compile_options(surge_solver PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-fno-
 # The pair loops (wcsph_interact.cpp) may fuse multiply-adds: each particle's rates come from
 # the same code whatever the thread count, so results stay bit-identical for a given binary
 # (the file's header says why the rest of the solver keeps -ffp-contract=off).
+# -fno-trapping-math lets GCC compute both sides of a masked lane (r >= 2h, v_ab·r_ab >= 0)
+# and select, as the pair loop is written to be computed: with the default, a float
+# operation that might raise an exception is not executed speculatively, so on processors
+# without AVX-512 masked operations (AVX2) the block of 8 lanes stays scalar (GCC: "control
+# flow in loop"). We never read the floating-point exception flags; the values computed
+# are the same operations, only their order of evaluation within a lane's select changes.
 set_source_files_properties(src/wcsph/wcsph_interact.cpp PROPERTIES COMPILE_OPTIONS
-  "$<$<CXX_COMPILER_ID:GNU,Clang>:-ffp-contract=fast;-mprefer-vector-width=512>")
+  "$<$<CXX_COMPILER_ID:GNU,Clang>:-ffp-contract=fast;-fno-trapping-math;-mprefer-vector-width=512>")
