@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The pipeline both benchmarks time: `surge gencase CASE.xml`, then `surge run --tmax T`
 # with 2 and 1 threads, printing per thread count what run_summary.json reports
-# (bench/summary_line.py).
+# (bench/summary_line.py), then each phase's 1 -> 2 thread speed-up and the part of the step
+# that does not scale (bench/phase_scaling.py).
 #
 #   bench/run_case.sh NAME CASE.xml BUILD_DIR TMAX
 set -euo pipefail
@@ -17,4 +18,6 @@ for threads in 2 1; do
     rm -rf "$work/case/out"
     "$surge" run "$work/case" --threads "$threads" --tmax "$tmax" --tout "$tmax" --no-vtk >/dev/null
     python3 "$here/summary_line.py" "$work/case/out/run_summary.json" "threads $threads: "
+    cp "$work/case/out/run_summary.json" "$work/summary_$threads.json"
 done
+python3 "$here/phase_scaling.py" "$work/summary_1.json" "$work/summary_2.json"
