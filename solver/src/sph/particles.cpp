@@ -1,8 +1,6 @@
 // ParticleSoA: storage, parallel permutation and memory count.
 #include "surge/solver/sph/particles.hpp"
 
-#include <cstring>
-
 namespace surge::solver {
 namespace {
 
@@ -15,11 +13,18 @@ void permute_one(std::vector<T>& v, const std::uint32_t* perm, std::size_t m, st
     if (v.empty()) return;
     tmp.resize(m * sizeof(T));
     T* out = reinterpret_cast<T*>(tmp.data());
-    const T* in = v.data();
-#pragma omp parallel for schedule(static) if (m > kParallelMin)
-    for (std::size_t i = 0; i < m; ++i) out[i] = in[perm[i]];
+    if (v.size() < m + extra) v.resize(m + extra);   // before the gather: it may reallocate
+    T* in = v.data();
+    // The copy back runs in parallel too: as one memcpy it was serial and took ~40 % of the
+    // neighbour search of the 2-D dam break (perf, 1 thread).
+#pragma omp parallel if (m > kParallelMin)
+    {
+#pragma omp for schedule(static)
+        for (std::size_t i = 0; i < m; ++i) out[i] = in[perm[i]];
+#pragma omp for schedule(static)
+        for (std::size_t i = 0; i < m; ++i) in[i] = out[i];
+    }
     v.resize(m + extra);
-    std::memcpy(v.data(), out, m * sizeof(T));
 }
 
 }  // namespace

@@ -14,6 +14,24 @@ namespace surge::solver {
 // (painful on a busy machine) cost more than they save; results are the same either way.
 constexpr std::size_t kParallelMin = 2048;
 
+// wall(i) for the boundary particles [0, nb) (when with_walls), then fluid(i) for the fluid
+// [nb, n), each range split evenly between the threads. One static loop over [0, n) would
+// give the first threads the walls' light work and the others the fluid: in SPHERIC 2,
+// two thirds of the particles are walls and such a loop ran 1.08x faster on 2 threads
+// than on 1 (bench/README.md).
+template <class Wall, class Fluid>
+void walls_then_fluid(std::size_t nb, std::size_t n, bool with_walls, Wall&& wall, Fluid&& fluid) {
+#pragma omp parallel if (n > kParallelMin)
+    {
+        if (with_walls) {
+#pragma omp for schedule(static) nowait
+            for (std::size_t i = 0; i < nb; ++i) wall(i);
+        }
+#pragma omp for schedule(static)
+        for (std::size_t i = nb; i < n; ++i) fluid(i);
+    }
+}
+
 // Pressure from the EOS, padded like the densities (far padding particles have p = 0).
 template <int D>
 void Wcsph<D>::compute_pressure() {
@@ -113,20 +131,18 @@ void Wcsph<D>::step_symplectic(double dt) {
     const StepReduce pre = interact();
     {
         PhaseTimer timer(counters_.phases, Phase::Integration);
-#pragma omp parallel for schedule(static) if (n > kParallelMin)
-        for (std::size_t i = 0; i < n; ++i) {
-            if (i < nb) {
-                // DBC: density by continuity, never below rho0 (so walls do not attract fluid).
-                if (dbc) p_.rho[i] = std::max(rho0, rho0_[i] + float(0.5 * dt) * ar_[i]);
-                continue;
-            }
-            VecN<D, double> r;
-            VecN<D, float> v;
-            symplectic_predict<D>(pos0_[i], vel0_[i], rho0_[i], ace_[i], ar_[i], dt, r, v,
-                                  p_.rho[i]);
-            p_.set_pos(i, r);
-            p_.set_vel(i, v);
-        }
+        walls_then_fluid(
+            nb, n, dbc,
+            // DBC: density by continuity, never below rho0 (so walls do not attract fluid).
+            [&](std::size_t i) { p_.rho[i] = std::max(rho0, rho0_[i] + float(0.5 * dt) * ar_[i]); },
+            [&](std::size_t i) {
+                VecN<D, double> r;
+                VecN<D, float> v;
+                symplectic_predict<D>(pos0_[i], vel0_[i], rho0_[i], ace_[i], ar_[i], dt, r, v,
+                                      p_.rho[i]);
+                p_.set_pos(i, r);
+                p_.set_vel(i, v);
+            });
     }
     floating_step(0.5 * dt, true);   // bodies to n+1/2 under F_n (wcsph_floating.cpp)
     {
@@ -144,22 +160,21 @@ void Wcsph<D>::step_symplectic(double dt) {
         PhaseTimer timer(counters_.phases, Phase::Integration);
         // Shifting: δr from the corrector's sums and v½, as DualSPHysics (wcsph_shifting.cpp).
         if (shifting) shift_displacements(dt);
-#pragma omp parallel for schedule(static) if (n > kParallelMin)
-        for (std::size_t i = 0; i < n; ++i) {
-            if (i < nb) {
-                if (dbc)
-                    p_.rho[i] = std::max(rho0, symplectic_density(rho0_[i], p_.rho[i], ar_[i], dt));
-                continue;
-            }
-            const float rho_half = p_.rho[i];
-            VecN<D, double> r;
-            VecN<D, float> v;
-            symplectic_correct<D>(pos0_[i], vel0_[i], rho0_[i], rho_half, ace_[i], ar_[i], dt, r,
-                                  v, p_.rho[i]);
-            if (shifting) r += shift_dr_[i].template cast<double>();
-            p_.set_pos(i, r);
-            p_.set_vel(i, v);
-        }
+        walls_then_fluid(
+            nb, n, dbc,
+            [&](std::size_t i) {
+                p_.rho[i] = std::max(rho0, symplectic_density(rho0_[i], p_.rho[i], ar_[i], dt));
+            },
+            [&](std::size_t i) {
+                const float rho_half = p_.rho[i];
+                VecN<D, double> r;
+                VecN<D, float> v;
+                symplectic_correct<D>(pos0_[i], vel0_[i], rho0_[i], rho_half, ace_[i], ar_[i],
+                                      dt, r, v, p_.rho[i]);
+                if (shifting) r += shift_dr_[i].template cast<double>();
+                p_.set_pos(i, r);
+                p_.set_vel(i, v);
+            });
     }
     floating_step(dt, false);        // bodies n -> n+1 under F_n+1/2
     {
@@ -181,28 +196,27 @@ void Wcsph<D>::step_verlet() {
     const float rho0 = ph_.rho0;
     const bool dbc = !mdbc_, shifting = ph_.shifting != 0;
     if (shifting) shift_displacements(dt);   // from this step's sums and v^n (wcsph_shifting.cpp)
-#pragma omp parallel for schedule(static) if (n > kParallelMin)
-    for (std::size_t i = 0; i < n; ++i) {
-        const VecN<D, float> v = p_.vel(i);
-        const float r = p_.rho[i];
-        if (i < nb) {
-            if (dbc) {
-                const float rn = euler ? r + float(dt) * ar_[i] : p_.rho_m1[i] + 2.f * float(dt) * ar_[i];
-                p_.rho[i] = std::max(rho0, rn);
-                p_.rho_m1[i] = r;
-            }
-            continue;
-        }
-        VecN<D, double> pos = p_.pos(i);
-        VecN<D, float> vel = v;
-        verlet_step<D>(euler, p_.vel_m1[i], p_.rho_m1[i], ace_[i], ar_[i], dt, pos, vel,
-                       p_.rho[i]);
-        if (shifting) pos += shift_dr_[i].template cast<double>();
-        p_.set_pos(i, pos);
-        p_.set_vel(i, vel);
-        p_.vel_m1[i] = v;
-        p_.rho_m1[i] = r;
-    }
+    walls_then_fluid(
+        nb, n, dbc,
+        [&](std::size_t i) {
+            const float r = p_.rho[i];
+            const float rn = euler ? r + float(dt) * ar_[i] : p_.rho_m1[i] + 2.f * float(dt) * ar_[i];
+            p_.rho[i] = std::max(rho0, rn);
+            p_.rho_m1[i] = r;
+        },
+        [&](std::size_t i) {
+            const VecN<D, float> v = p_.vel(i);
+            const float r = p_.rho[i];
+            VecN<D, double> pos = p_.pos(i);
+            VecN<D, float> vel = v;
+            verlet_step<D>(euler, p_.vel_m1[i], p_.rho_m1[i], ace_[i], ar_[i], dt, pos, vel,
+                           p_.rho[i]);
+            if (shifting) pos += shift_dr_[i].template cast<double>();
+            p_.set_pos(i, pos);
+            p_.set_vel(i, vel);
+            p_.vel_m1[i] = v;
+            p_.rho_m1[i] = r;
+        });
     place_moving(time_ + dt);
 }
 
@@ -230,16 +244,19 @@ void Wcsph<D>::exclude_and_check() {
     const std::size_t n = p_.size(), nb = nbound_;
     std::size_t bad_bound = n;
     std::size_t gone_now = 0;
-#pragma omp parallel for schedule(static) reduction(min : bad_bound) reduction(+ : gone_now) if (n > kParallelMin)
-    for (std::size_t i = 0; i < n; ++i) {
-        if (i < nb) {
+    // Walls and fluid each split evenly between the threads (see walls_then_fluid).
+#pragma omp parallel reduction(min : bad_bound) reduction(+ : gone_now) if (n > kParallelMin)
+    {
+#pragma omp for schedule(static) nowait
+        for (std::size_t i = 0; i < nb; ++i)
             if (!std::isfinite(p_.rho[i])) bad_bound = std::min(bad_bound, i);
-            continue;
+#pragma omp for schedule(static)
+        for (std::size_t i = nb; i < n; ++i) {
+            const ExclusionReason why = exclusion_reason(i);
+            if (why == ExclusionReason::None) continue;
+            gone_[i] = std::uint8_t(1 + int(why));
+            ++gone_now;
         }
-        const ExclusionReason why = exclusion_reason(i);
-        if (why == ExclusionReason::None) continue;
-        gone_[i] = std::uint8_t(1 + int(why));
-        ++gone_now;
     }
     if (bad_bound < n) {
         std::ostringstream os;
