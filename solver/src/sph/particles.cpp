@@ -15,8 +15,7 @@ void permute_one(std::vector<T>& v, const std::uint32_t* perm, std::size_t m, st
     T* out = reinterpret_cast<T*>(tmp.data());
     if (v.size() < m + extra) v.resize(m + extra);   // before the gather: it may reallocate
     T* in = v.data();
-    // The copy back runs in parallel too: as one memcpy it was serial and took ~40 % of the
-    // neighbour search of the 2-D dam break (perf, 1 thread).
+    // The copy back runs in parallel too (as one memcpy it ran on one thread).
 #pragma omp parallel if (m > kParallelMin)
     {
 #pragma omp for schedule(static)
