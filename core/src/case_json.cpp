@@ -1,6 +1,9 @@
 // JSON form of the resolved configuration (stored in case.h5 and checkpoints).
 #include "surge/core/case_file.hpp"
 
+#include <cmath>
+#include <limits>
+
 namespace Eigen {
 inline void to_json(nlohmann::json& j, const Vector3d& v) { j = {v[0], v[1], v[2]}; }
 inline void from_json(const nlohmann::json& j, Vector3d& v) {
@@ -17,6 +20,26 @@ inline void from_json(const nlohmann::json& j, Matrix3d& m) {
 }  // namespace Eigen
 
 namespace surge {
+
+// A floating body's time list: "none" components (NaN) as null, which JSON can hold.
+inline void to_json(nlohmann::json& j, const VectorSeries& s) {
+    j = {{"time", s.time}, {"value", nlohmann::json::array()}};
+    for (const Vec3& v : s.value) {
+        nlohmann::json row = nlohmann::json::array();
+        for (int c = 0; c < 3; ++c) row.push_back(std::isnan(v[c]) ? nlohmann::json() : nlohmann::json(v[c]));
+        j["value"].push_back(row);
+    }
+}
+inline void from_json(const nlohmann::json& j, VectorSeries& s) {
+    s.time = j.at("time").get<std::vector<double>>();
+    s.value.clear();
+    for (const auto& row : j.at("value")) {
+        Vec3 v;
+        for (int c = 0; c < 3; ++c)
+            v[c] = row.at(c).is_null() ? std::numeric_limits<double>::quiet_NaN() : row.at(c).get<double>();
+        s.value.push_back(v);
+    }
+}
 
 NLOHMANN_JSON_SERIALIZE_ENUM(ParticleType, {{ParticleType::Fixed, "fixed"},
                                             {ParticleType::Moving, "moving"},
@@ -70,7 +93,8 @@ NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(FloatingBody, mkbound, name, mas
                                                 inertia, translation_dof, rotation_dof, linvelini,
                                                 angvelini, kfric, sfric, restitution, shape,
                                                 box_size, box_center, box_rotation, mesh_file,
-                                                particle_count)
+                                                particle_count, linearvel, angularvel, linearforce,
+                                                angularforce)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(ContactSettings::Material, mkbound, kfric, sfric,
                                                 restitution)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(ContactSettings, distancedp, materials, collisions)

@@ -10,10 +10,8 @@
 #include <sstream>
 
 namespace surge::gencase {
-namespace {
 
-// The row's values: text split on spaces, tabs, ',' and ';'.
-std::vector<std::string> split_row(const std::string& line) {
+std::vector<std::string> split_data_row(const std::string& line) {
     std::string t = line;
     for (char& c : t)
         if (c == ',' || c == ';' || c == '\t' || c == '\r') c = ' ';
@@ -23,9 +21,7 @@ std::vector<std::string> split_row(const std::string& line) {
     return out;
 }
 
-bool skipped(const std::vector<std::string>& row) { return row.empty() || row[0][0] == '#'; }
-
-}  // namespace
+bool skipped_data_row(const std::vector<std::string>& row) { return row.empty() || row[0][0] == '#'; }
 
 MotionTable read_motion_table(const std::string& path, const std::string& shown_name,
                               const std::string& element, int fields, int time_col,
@@ -45,8 +41,8 @@ MotionTable read_motion_table(const std::string& path, const std::string& shown_
     };
     for (std::string line; std::getline(in, line);) {
         ++line_no;
-        const std::vector<std::string> row = split_row(line);
-        if (skipped(row)) continue;
+        const std::vector<std::string> row = split_data_row(line);
+        if (skipped_data_row(row)) continue;
         if (int(row.size()) < fields)
             fail("a row of " + std::to_string(row.size()) + " values, expected fields=" +
                  std::to_string(fields));

@@ -14,6 +14,11 @@
 
 namespace surge::gencase {
 
+// A data file's line as its values (split on spaces, tabs, ',' and ';'), and whether such a
+// row is skipped (blank, or a '#' comment), for every data file gencase reads.
+std::vector<std::string> split_data_row(const std::string& line);
+bool skipped_data_row(const std::vector<std::string>& row);
+
 struct MotionTable {
     std::vector<double> time;                 // s, strictly increasing
     std::vector<std::vector<double>> values;  // per row: the wanted columns, in order

@@ -1,5 +1,6 @@
 // casedef: constantsdef, mkconfig, geometry/definition, floatings, properties, motion.
 #include "case_reader.hpp"
+#include "floating_series.hpp"
 
 #include "initials.hpp"
 #include "surge/core/xml_load.hpp"
@@ -138,10 +139,12 @@ void read_floatings(CaseXml& x, const Elem* e, CaseModel&) {
             fail(x.ctx, f, "give rhopbody or relativeweight, not both");
         d.property = attr_str(f, "property");
         at_most_once(x.ctx, f, {"massbody", "masspart", "center", "inertia", "inertiafull", "translationDOF",
-                                "rotationDOF", "linearvelini", "angularvelini"});
+                                "rotationDOF", "linearvelini", "angularvelini", "linearvel", "angularvel",
+                                "linearforce", "angularforce"});
         for_children(x.ctx, f,
                      {"massbody", "masspart", "center", "inertia", "inertiafull", "translationDOF",
-                      "rotationDOF", "linearvelini", "angularvelini"},
+                      "rotationDOF", "linearvelini", "angularvelini", "linearvel", "angularvel", "linearforce",
+                      "angularforce"},
                      [&](const Elem* k) {
                          const std::string n = k->Name();
                          if (n == "massbody") {
@@ -174,8 +177,16 @@ void read_floatings(CaseXml& x, const Elem* e, CaseModel&) {
                              d.body.rotation_dof = attr_vec3(x.ctx, k, Vec3(1, 1, 1));
                          } else if (n == "linearvelini") {
                              d.body.linvelini = attr_vec3(x.ctx, k);
-                         } else {
+                         } else if (n == "angularvelini") {
                              d.body.angvelini = attr_vec3(x.ctx, k);
+                         } else if (n == "linearvel") {
+                             d.body.linearvel = read_floating_series(x.ctx, k, "vel");
+                         } else if (n == "angularvel") {
+                             d.body.angularvel = read_floating_series(x.ctx, k, "vel");
+                         } else if (n == "linearforce") {
+                             d.body.linearforce = read_floating_series(x.ctx, k, "force");
+                         } else {
+                             d.body.angularforce = read_floating_series(x.ctx, k, "force");
                          }
                      });
         if (!d.has_massbody && !(d.body.rhopbody > 0) && !(d.relativeweight > 0))

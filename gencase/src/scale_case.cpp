@@ -41,7 +41,7 @@ using tinyxml2::XMLElement;
 // The links' coefficients (chrono link_*): Force (N, per metre in 2-D as masses are),
 // LinStiffness (N/m), LinDamping (N s/m), TorStiffness (N m/rad), TorDamping (N m s/rad).
 enum class Dim { Text, None, Accel, Length, Time, Velocity, AngVel, AngAccel, Freq, Mass, Inertia, Pressure, Path, Domain,
-                 Force, LinStiffness, LinDamping, TorStiffness, TorDamping };
+                 Force, Torque, LinStiffness, LinDamping, TorStiffness, TorDamping };
 
 struct Attr {
     const char* name;
@@ -54,6 +54,7 @@ enum class Special {
     Parameter,  // execution/parameters/parameter: the dimension of value depends on key
     StlScale,   // drawfilestl: drawscale x S (added when absent)
     DataFile,   // mvrectfile, mvrotfile, mvrotadvfile, mvpathfile: the numbers are in a data file
+    InlineOnly, // a floating's linearvel ... angularforce: scaled when given inline, refused with file=
 };
 
 struct Rule {
@@ -68,6 +69,10 @@ std::vector<Attr> xyz(Dim d) { return {{"x", d}, {"y", d}, {"z", d}}; }
 Rule value(const char* name, Dim d) { return {name, {{"value", d}}, {}}; }
 Rule vec(const char* name, Dim d) { return {name, xyz(d), {}}; }
 Rule value_v(const char* name, Dim d) { return {name, {{"v", d}}, {}}; }
+// A floating's time list: rows <ROW time x y z/> ("none" components stay none).
+Rule series(const char* name, const char* row, Dim d) {
+    return {name, {}, {{row, {{"time", Dim::Time}, {"x", d}, {"y", d}, {"z", d}}, {}}}, Special::InlineOnly};
+}
 Rule gated(const char* name, Dim d) { return {name, {{"value", d}, {"auto", Dim::Text}}, {}, Special::AutoGated}; }
 
 // Segment attributes shared by every motion (id, next: integers; duration: a time).
@@ -248,7 +253,9 @@ std::vector<Rule> casedef_rules() {
                                              {"v21", Dim::Inertia}, {"v22", Dim::Inertia}, {"v23", Dim::Inertia},
                                              {"v31", Dim::Inertia}, {"v32", Dim::Inertia}, {"v33", Dim::Inertia}}, {}}}},
             vec("translationDOF", Dim::None), vec("rotationDOF", Dim::None), vec("linearvelini", Dim::Velocity),
-            vec("angularvelini", Dim::AngVel)}}}},
+            vec("angularvelini", Dim::AngVel), series("linearvel", "vel", Dim::Velocity),
+            series("angularvel", "vel", Dim::AngVel), series("linearforce", "force", Dim::Force),
+            series("angularforce", "force", Dim::Torque)}}}},
         {"properties",
          {},
          {{"links", {}, {{"link", {{"mkbound", Dim::None}, {"mkfluid", Dim::None}, {"property", Dim::Text}}, {}}}},
@@ -470,6 +477,7 @@ public:
             case Dim::Mass: return std::pow(s_, dim_);        // per unit width in 2-D
             case Dim::Inertia: return std::pow(s_, dim_ + 2);  // mass x length^2
             case Dim::Force: return std::pow(s_, dim_);        // mass x g
+            case Dim::Torque: return std::pow(s_, dim_ + 1);   // force x length
             case Dim::LinStiffness: return std::pow(s_, dim_ - 1);          // force / length
             case Dim::LinDamping: return std::pow(s_, dim_ - 1) * r;        // force x time / length
             case Dim::TorStiffness: return std::pow(s_, dim_ + 1);          // force x length
@@ -484,6 +492,10 @@ public:
             return;
         }
         if (r.special == Special::DataFile) scale_data_file(e);
+        if (r.special == Special::InlineOnly && e->Attribute("file"))
+            fail(e, std::string("file=\"") + shown(e->Attribute("file")) +
+                        "\": surge scale does not rewrite this data file; give its rows inline (<" + r.kids.at(0).name +
+                        " time=\"..\" x=\"..\" y=\"..\" z=\"..\"/>)");
         const bool gated_off = r.special == Special::AutoGated && auto_on(e);
         for (const tinyxml2::XMLAttribute* a = e->FirstAttribute(); a; a = a->Next()) {
             if (is_note_attr(a->Name())) continue;
@@ -566,7 +578,7 @@ private:
         if (d == Dim::Path) return rewrite_path(e, name, v);
         if (d == Dim::Domain) return scale_domain(e, name, v);
         const double f = factor(d);
-        if (f == 1 || trim(v) == "auto") return;
+        if (f == 1 || trim(v) == "auto" || trim(v) == "none") return;   // none: a free component
         double x = 0;
         if (!parse_number(v, x)) fail(e, std::string("attribute ") + name + "=\"" + shown(v) + "\" is not a number");
         e->SetAttribute(name, fmt(x * f).c_str());

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -45,6 +46,36 @@ TEST(CaseFile, RoundTripKeepsParticlesAndConfig) {
     EXPECT_FLOAT_EQ(r.particles.rho[0], 1000.5f);
     EXPECT_DOUBLE_EQ(r.particles.pos[5], -0.005);
     EXPECT_FLOAT_EQ(r.particles.normal[5], 0.005f);
+}
+
+// A floating body's imposed velocity keeps its "none" components through case.h5 (JSON has
+// no NaN: they are stored as null).
+TEST(CaseFile, RoundTripKeepsAFloatingsTimeListsWithFreeComponents) {
+    test::TempDir dir;
+    CaseModel m;
+    m.name = "series";
+    FloatingBody b;
+    b.mkbound = 3;
+    b.linearvel.time = {0, 0.5};
+    b.linearvel.value = {Vec3(0.1, std::nan(""), 0), Vec3(0.2, std::nan(""), -1)};
+    b.angularforce.time = {1};
+    b.angularforce.value = {Vec3(0, 2.5, 0)};
+    m.floatings.push_back(b);
+    m.particles.push_back(1, Vec3(0, 0, 0), Vec3(0, 0, 0), 1000.f, 0.1f, ParticleType::Fluid, 1, Vec3(0, 0, 0));
+    const auto path = (dir / "case.h5").string();
+    write_case_file(path, m);
+    const CaseModel r = read_case_file(path);
+    ASSERT_EQ(r.floatings.size(), 1u);
+    const FloatingBody& f = r.floatings[0];
+    ASSERT_EQ(f.linearvel.time.size(), 2u);
+    EXPECT_EQ(f.linearvel.time[1], 0.5);
+    EXPECT_EQ(f.linearvel.value[1].x(), 0.2);
+    EXPECT_TRUE(std::isnan(f.linearvel.value[0].y()));
+    EXPECT_EQ(f.linearvel.value[1].z(), -1.0);
+    EXPECT_TRUE(f.angularvel.empty());
+    EXPECT_TRUE(f.linearforce.empty());
+    ASSERT_EQ(f.angularforce.value.size(), 1u);
+    EXPECT_EQ(f.angularforce.value[0].y(), 2.5);
 }
 
 TEST(CaseFile, ForeignAndMissingFilesGiveOneLineErrors) {

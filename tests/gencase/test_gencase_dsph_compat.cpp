@@ -265,6 +265,63 @@ TEST(GencaseDsphCompat, FloatingBodiesOfAListRunWithTheirMasses) {
         EXPECT_NE(csv.find(row), std::string::npos) << row << " in\n" << csv.substr(0, 600);
 }
 
+// CaseFloatingImposed_Def.xml: GenCase's template's time lists of a floating body
+// (linearvel, angularvel: <vel>; linearforce from a data file; angularforce: <force>), with
+// absent and "none" components, a jump at a repeated time, and what a user gets wrong.
+TEST(GencaseDsphCompat, FloatingImposedVelocitiesAndExternalForces) {
+    const auto m = surge::gencase::generate_case(case_file("CaseFloatingImposed_Def.xml").string(), {}, nullptr);
+    ASSERT_EQ(m.floatings.size(), 3u);
+    const auto& towed = m.floatings[0];
+    EXPECT_EQ(towed.mkbound, 51);
+    EXPECT_EQ(towed.linearvel.time, (std::vector<double>{0, 0.05, 0.05}));
+    EXPECT_EQ(towed.linearvel.value[1].x(), 0.2);
+    EXPECT_EQ(towed.linearvel.value[2].x(), 0.1);
+    EXPECT_TRUE(std::isnan(towed.linearvel.value[0].y()));   // absent: free
+    EXPECT_TRUE(std::isnan(towed.linearvel.value[0].z()));   // "none": free
+    EXPECT_TRUE(std::isnan(towed.linearvel.value[2].z()));
+    ASSERT_EQ(towed.angularvel.value.size(), 1u);
+    EXPECT_EQ(towed.angularvel.value[0].y(), 0.0);
+    EXPECT_TRUE(std::isnan(towed.angularvel.value[0].x()));
+    EXPECT_TRUE(towed.linearforce.empty());
+    const auto& pushed = m.floatings[1];
+    EXPECT_EQ(pushed.linearforce.time, (std::vector<double>{0, 10}));   // the data file's rows
+    EXPECT_EQ(pushed.linearforce.value[1], Vec3(5, 0, 0));
+    EXPECT_EQ(pushed.angularforce.value.at(0), Vec3(0, 0, 0));
+    EXPECT_TRUE(pushed.linearvel.empty());
+    EXPECT_TRUE(m.floatings[2].linearvel.empty() && m.floatings[2].linearforce.empty());
+
+    const std::string f = "CaseFloatingImposed_Def.xml";
+    const std::string jump = "<vel time=\"0.05\" x=\"0.1\" />";
+    auto with_data = [&](const std::string& xml, const std::string& csv) {
+        surge::test::TempDir d;
+        surge::test::write_file(d / "CaseFloatingImposed_force.csv", csv);
+        try {
+            gen_text(d, xml);
+        } catch (const surge::InputError& e) {
+            return std::string(e.what());
+        }
+        return std::string("no error");
+    };
+    const std::string csv = surge::test::read_file(case_file("CaseFloatingImposed_force.csv"));
+    EXPECT_NE(with_data(variant(f, {{jump, "<vel time=\"0.04\" x=\"0.1\" />"}}), csv)
+                  .find(":57: <vel>: time 0.04 is before the previous row's (times must not decrease)"), std::string::npos);
+    EXPECT_NE(with_data(variant(f, {{jump, "<vel time=\"0.05\" x=\"fast\" />"}}), csv).find(":57: <vel>:"),
+              std::string::npos);
+    EXPECT_NE(with_data(variant(f, {{"<angularforce>", "<angularforce file=\"x.csv\">"}}), csv)
+                  .find("<angularforce>: give file=\"...\" or <force> rows, not both"), std::string::npos);
+    EXPECT_NE(with_data(variant(f, {{"<vel time=\"0\" x=\"none\" y=\"0\" z=\"none\" />", ""}}), csv)
+                  .find("<angularvel>: no <vel time="), std::string::npos);
+    EXPECT_NE(error_of(surge::test::read_file(case_file(f))).find("<linearforce>: cannot open file=\"CaseFloatingImposed_force.csv\""),
+              std::string::npos);
+    EXPECT_NE(with_data(surge::test::read_file(case_file(f)), "# t fx fy fz\n0;5;0;0\n1;5;0\n")
+                  .find("CaseFloatingImposed_force.csv:3: <linearforce data file>: a row of 3 values, expected \"time x y z\""),
+              std::string::npos);
+    EXPECT_NE(with_data(surge::test::read_file(case_file(f)), "time;fx;fy;fz\n0;5;0;0\n1;5;0;0\n")
+                  .find("CaseFloatingImposed_force.csv:1: <linearforce data file>: column 0 is 'time', expected a finite number"),
+              std::string::npos);
+    EXPECT_NE(with_data(surge::test::read_file(case_file(f)), "0;5;0;0\n").find("fewer than two rows"), std::string::npos);
+}
+
 // CaseInitials_Def.xml: mkfluid 0 fills x 0.02..1.0 (50 x 20 particles at dp 0.02, the
 // tank taking x = 0 and z = 0), mkfluid 1 x 1.02..1.98 (49 x 20); velocity2 gives mk 0
 // vx = z / 0.4; mk 1 gets vx = 0.5 where x >= 1.5 (25 columns), then a random jitter of up

@@ -174,7 +174,7 @@ const char* kHandXml = R"XML(<?xml version="1.0" encoding="UTF-8" ?>
 // ---- 2. the rules, attribute by attribute -------------------------------------------------
 
 enum class Kind { Same, Length, Time, Velocity, AngVel, Freq, Mass, Inertia, DomainLength, Pressure,
-                  Force, LinStiffness, LinDamping, TorStiffness, TorDamping };
+                  Force, Torque, LinStiffness, LinDamping, TorStiffness, TorDamping };
 
 bool is_xyz(const std::string& a) { return a == "x" || a == "y" || a == "z"; }
 bool auto_off(const XMLElement* e) { return e->Attribute("auto", "false"); }
@@ -255,6 +255,14 @@ Kind expected_kind(const XMLElement* e, const std::string& a) {
     if (el == "start" && up == "piston_solitary" && v) return Kind::Time;
     // velocities, angular velocities, frequencies
     if ((el == "speedsystem" || el == "speedsound") && v && auto_off(e)) return Kind::Velocity;
+    // a floating's time lists: times, then the vector in its own unit ("none" stays none)
+    if ((el == "vel" || el == "force") && a == "time" &&
+        (up == "linearvel" || up == "angularvel" || up == "linearforce" || up == "angularforce"))
+        return Kind::Time;
+    if (el == "vel" && up == "linearvel" && is_xyz(a)) return Kind::Velocity;
+    if (el == "vel" && up == "angularvel" && is_xyz(a)) return Kind::AngVel;
+    if (el == "force" && up == "linearforce" && is_xyz(a)) return Kind::Force;
+    if (el == "force" && up == "angularforce" && is_xyz(a)) return Kind::Torque;
     if ((el == "linearvelini" || (el == "vel" && up == "mvrect")) && is_xyz(a)) return Kind::Velocity;
     if ((el == "angularvelini" && is_xyz(a)) || (el == "vel" && up == "mvrot" && a == "ang")) return Kind::AngVel;
     if (el == "freq" && is_xyz(a)) return Kind::Freq;
@@ -276,6 +284,7 @@ double factor(Kind k, int dim) {
         case Kind::Mass: return std::pow(kS, dim);
         case Kind::Inertia: return std::pow(kS, dim + 2);
         case Kind::Force: return std::pow(kS, dim);
+        case Kind::Torque: return std::pow(kS, dim + 1);
         case Kind::LinStiffness: return std::pow(kS, dim - 1);
         case Kind::LinDamping: return std::pow(kS, dim - 0.5);
         case Kind::TorStiffness: return std::pow(kS, dim + 1);
@@ -562,6 +571,39 @@ TEST(Scale, InitialsScaleAsTheirDimensions) {
     for (std::size_t i = 0; i < ma.particles.size(); ++i)
         differ += std::fabs(ma.particles.rho[i] - mb.particles.rho[i]) > 1e-6f * ma.particles.rho[i];
     EXPECT_EQ(differ, 0u) << "densities differ between the scales";
+}
+
+// A floating's time lists (tests/gencase/cases/CaseFloatingImposed_Def.xml, its force file
+// given inline): times x sqrt(S), velocities x sqrt(S), angular velocities / sqrt(S), forces
+// x S^2 and torques x S^3 per metre in 2-D; "none" stays none. A list in a data file is
+// refused: surge scale would otherwise copy its numbers unscaled.
+TEST(Scale, FloatingTimeListsScaleAsTheirDimensions) {
+    TempDir d;
+    const fs::path src = surge::test::source_dir() / "tests/gencase/cases/CaseFloatingImposed_Def.xml";
+    std::string xml = surge::test::read_file(src);
+    const std::string file_form = "<linearforce file=\"CaseFloatingImposed_force.csv\" units_comment=\"N\" />";
+    const auto at = xml.find(file_form);
+    ASSERT_NE(at, std::string::npos);
+    surge::test::write_file(d / "file_form.xml", xml);
+    xml.replace(at, file_form.size(),
+                "<linearforce><force time=\"0\" x=\"5\" y=\"0\" z=\"none\" /><force time=\"10\" x=\"5\" y=\"0\" z=\"0\" /></linearforce>");
+    surge::test::write_file(d / "inline.xml", xml);
+    const auto r = scale(d / "inline.xml", "20", d / "inline_x20.xml");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const Compared c = compare_files(d / "inline.xml", d / "inline_x20.xml", 2);
+    EXPECT_TRUE(c.tally.problems.empty()) << join(c.tally.problems);
+    EXPECT_EQ(c.tally.count(Kind::Force), 6);    // two rows of x, y, z
+    EXPECT_EQ(c.tally.count(Kind::Torque), 3);
+    EXPECT_EQ(c.tally.count(Kind::AngVel), 3);
+    EXPECT_EQ(c.tally.count(Kind::Velocity), 5);  // the towed body's x, z, x, z, x
+    const std::string out = surge::test::read_file(d / "inline_x20.xml");
+    EXPECT_NE(out.find("<vel time=\"0\" x=\"0\" z=\"none\""), std::string::npos);
+    EXPECT_NE(out.find("<force time=\"0\" x=\"2000\" y=\"0\" z=\"none\""), std::string::npos);
+    const auto refused = scale(d / "file_form.xml", "20", d / "file_form_x20.xml");
+    EXPECT_NE(refused.exit_code, 0);
+    EXPECT_NE(refused.output.find("<linearforce>: file=\"CaseFloatingImposed_force.csv\": surge scale does not rewrite "
+                                  "this data file; give its rows inline (<force time="), std::string::npos) << refused.output;
+    EXPECT_FALSE(fs::exists(d / "file_form_x20.xml"));
 }
 
 // The wave examples: a regular and an irregular piston, a damping zone, swl gauges; a regular

@@ -30,6 +30,8 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <map>
+#include <optional>
 
 using namespace surge;
 
@@ -119,4 +121,47 @@ TEST(DsphStyleCases, ChronoBoulderRestsOnTheBed) {
     EXPECT_LT(moved, 0.001);
     const double buoyancy = 1000 * 9.81 * 0.05 * 0.05;
     EXPECT_GT(*last[cfz], weight - buoyancy);
+}
+
+// CaseFloatingImposed_Def.xml (tests/gencase/cases) over 0.1 s, bodies of 7.2 kg/m each:
+//  - mk 51, towed: its imposed vx is the list's at each step's start, so by 0.1 s it has
+//    moved the list's integral, 0.2 x 0.05 / 2 + 0.1 (t - 0.05), to within the ramp's and the
+//    jump's one-step errors (dt ~ 1.5e-4 s: some 3e-5 m; 1e-4 allowed), ends at vx = 0.1,
+//    and its imposed pitch rate of 0 keeps it level while z, free, follows the water;
+//  - mk 52, pushed by 5 N/m: the fluid only holds it back (no wave from the towed body,
+//    0.5 m away at sqrt(g d) = 2 m/s, reaches it by 0.1 s), so vx <= F t / m; and the added
+//    mass of a box half in the water, in sway, is well under three times its own, so
+//    vx > F t / (4 m) (measured: 0.52 F t / m);
+//  - mk 53, left alone in still water, stays nearly still: |vx| < F t / (10 m) (measured
+//    0.02 F t / m): the push above is the external force, not the water.
+TEST(DsphStyleCases, FloatingBodiesWithImposedVelocityAndExternalForceRun) {
+    test::TempDir d;
+    const auto c = test::gencase_and_run_file(d.path(), case_xml("CaseFloatingImposed_Def.xml"), "--tmax 0.1 --tout 0.01 --threads 2");
+    const post::CsvTable t = post::read_csv_table(c / "out/floating.csv");
+    const std::size_t tc = t.column("time"), mkb = t.column("mkbound"), cx = t.column("cx"), vx = t.column("vx"),
+                      wy = t.column("wy"), pitch = t.column("pitch"), mass = t.column("mass");
+    std::map<int, std::vector<const std::vector<std::optional<double>>*>> by_body;
+    for (const auto& r : t.rows) by_body[int(*r[mkb])].push_back(&r);
+    ASSERT_EQ(by_body.size(), 3u);
+    const auto& towed = by_body[51];
+    ASSERT_GE(towed.size(), 10u);
+    const auto& first = *towed.front();
+    const auto& last = *towed.back();
+    const double time = *last[tc];
+    ASSERT_GT(time, 0.0999);
+    const double along = 0.2 * 0.05 / 2 + 0.1 * (time - 0.05);
+    std::cout << "towed body: moved " << *last[cx] - *first[cx] << " m in " << time << " s (list: " << along << ")\n";
+    EXPECT_NEAR(*last[cx] - *first[cx], along, 1e-4);
+    EXPECT_EQ(*last[vx], 0.1);
+    for (const auto* r : towed) {
+        EXPECT_EQ(*(*r)[wy], 0.0);
+        EXPECT_EQ(std::fabs(*(*r)[pitch]), 0.0);
+    }
+    const double push = 5 * time / *last[mass];   // F t / m, m/s
+    const double pushed = *(*by_body[52].back())[vx], alone = *(*by_body[53].back())[vx];
+    std::cout << "pushed body: vx " << pushed << " m/s = " << pushed / push << " F t / m; the one left alone: "
+              << alone / push << " F t / m\n";
+    EXPECT_LE(pushed, push);
+    EXPECT_GT(pushed, push / 4);
+    EXPECT_LT(std::fabs(alone), push / 10);
 }

@@ -140,6 +140,78 @@ TEST(FloatingSystem, FluidForceAndTorqueDriveTheBody) {
     EXPECT_NEAR((p.velocity(s.center(0)) - s.records()[0].lin_vel).norm(), 0, 1e-12);
 }
 
+// casedef/floatings/floating linearforce, angularforce: a force and a torque the case adds to
+// the fluid's. A free body (0.1 m above the floor) under F = m g up and an external force
+// F_x and torque T_y: v_x = F_x t / m and w_y = T_y t / I_yy, as from the fluid itself.
+TEST(FloatingSystem, ExternalForceAndTorqueAddToTheFluids) {
+    CaseModel m = block_on_floor(3, 0.002, 0.02, 0.1, 1000);
+    const double mass = m.floatings[0].mass, Iyy = m.floatings[0].inertia(1, 1);
+    const double Fx = 0.02, Ty = 1e-4;
+    m.floatings[0].linearforce.time = {0};
+    m.floatings[0].linearforce.value = {Vec3(Fx, std::nan(""), 0)};   // none counts as no force
+    m.floatings[0].angularforce.time = {0};
+    m.floatings[0].angularforce.value = {Vec3(0, Ty, 0)};
+    FloatingSystem s(m);
+    const Vec3 c0 = s.center(0);
+    double t = 0;
+    run(s, 200, 1e-4, t, {Vec3(0, 0, mass * 9.81)}, {Vec3(0, 0, 0)});
+    const auto r = s.records()[0];
+    EXPECT_NEAR(r.lin_vel.x(), Fx * t / mass, 1e-9 * Fx * t / mass);
+    EXPECT_NEAR(r.lin_vel.y(), 0, 1e-15);
+    EXPECT_NEAR(r.ang_vel.y(), Ty * t / Iyy, 1e-9 * Ty * t / Iyy);
+    // x = a t^2 / 2 to within the integrator's one step, a h t.
+    EXPECT_NEAR(s.center(0).x() - c0.x(), 0.5 * Fx / mass * t * t, Fx / mass * 1e-4 * t);
+    EXPECT_EQ(r.fluid_force.x(), 0.0);   // floating.csv's fluid force is the fluid's alone
+}
+
+// casedef/floatings/floating linearvel, angularvel: the given components replace what the
+// forces give. A block on the floor pushed along x at 0.1 m/s with its rotation imposed as
+// none about x and z and 0 about y: it slides exactly v t, does not turn, and z, left free,
+// still rests on the floor (the contact carries its weight).
+TEST(FloatingSystem, ImposedVelocityComponentsMoveTheBodyAndTheOthersStayFree) {
+    const double dp = 0.002, a = 0.02;
+    CaseModel m = block_on_floor(3, dp, a, 0.0, 2015);
+    const double none = std::nan("");
+    m.floatings[0].linearvel.time = {0};
+    m.floatings[0].linearvel.value = {Vec3(0.1, 0, none)};
+    m.floatings[0].angularvel.time = {0};
+    m.floatings[0].angularvel.value = {Vec3(none, 0, none)};
+    FloatingSystem s(m);
+    const Vec3 c0 = s.center(0);
+    double t = 0;
+    run(s, 2000, 1e-4, t);
+    const auto r = s.records()[0];
+    EXPECT_NEAR(s.center(0).x() - c0.x(), 0.1 * t, 1e-12);
+    EXPECT_EQ(r.lin_vel.x(), 0.1);
+    EXPECT_EQ(s.center(0).y(), c0.y());
+    EXPECT_EQ(r.ang_vel.y(), 0.0);
+    const double bottom = s.center(0).z() - (a + dp) / 2;
+    EXPECT_LE(bottom, dp / 2 + 1e-6);
+    EXPECT_GE(bottom, dp / 2 - 0.5 * dp - 1e-4);
+    EXPECT_NEAR(r.contact_force.z(), m.floatings[0].mass * 9.81, 0.02 * m.floatings[0].mass * 9.81);
+}
+
+// An imposed angular velocity in 2-D, from GenCase's template's style of list (a jump at a
+// repeated time): 0 to 2 rad/s over 0.1 s, then 1 rad/s. The body turns by the list's
+// integral, to within one step of the ramp, h w_max, and its velocity is the list's.
+TEST(FloatingSystem, ImposedAngularVelocityFollowsTheListWithItsJump) {
+    CaseModel m = block_on_floor(2, 0.002, 0.02, 0.5, 1000);   // it falls 0.11 m in 0.15 s
+    const double none = std::nan("");
+    m.floatings[0].angularvel.time = {0, 0.1, 0.1};
+    m.floatings[0].angularvel.value = {Vec3(none, 0, none), Vec3(none, 2, none), Vec3(none, 1, none)};
+    FloatingSystem s(m);
+    double t = 0;
+    const double h = 1e-4;
+    run(s, 1500, h, t);   // to 0.15 s
+    const auto r = s.records()[0];
+    EXPECT_EQ(r.ang_vel.y(), 1.0);
+    const double turned = 0.5 * 2 * 0.1 + 1 * (t - 0.1);   // rad
+    const double angle = 2 * std::atan2(r.orientation.y(), r.orientation.w());
+    EXPECT_NEAR(angle, turned, 2 * h);
+    // Gravity is not imposed: the body falls freely meanwhile.
+    EXPECT_NEAR(r.lin_vel.z(), -9.81 * t, 1e-9);
+}
+
 TEST(FloatingSystem, FtPauseHoldsTheBodies) {
     CaseModel m = block_on_floor(3, 0.002, 0.02, 0.05, 2015);
     m.parameters.ft_pause = 0.01;

@@ -4,6 +4,8 @@
 #include "surge/core/errors.hpp"
 #include "surge/solver/bodies/floating_geometry.hpp"
 
+#include <Eigen/Geometry>
+
 #include <cmath>
 #include <string>
 
@@ -108,12 +110,19 @@ FloatingSystem::FloatingSystem(const CaseModel& model) {
     }
     for (const FloatingBody& b : model.floatings) {
         if (!(b.mass > 0)) throw RunError(body_name(b) + ": mass must be positive");
-        const int index = world_->add_body(body_spec_of(model, b));
+        const RigidBodySpec spec = body_spec_of(model, b);
+        const int index = world_->add_body(spec);
         Body body;
         body.mk = absolute_mkbound(model, b.mkbound);
         body.mkbound = b.mkbound;
         body.mass = b.mass;
         body.center0 = b.center;
+        body.translation_dof = spec.translation_dof;
+        body.rotation_dof = spec.rotation_dof;
+        body.linearvel = b.linearvel;
+        body.angularvel = b.angularvel;
+        body.linearforce = b.linearforce;
+        body.angularforce = b.angularforce;
         bodies_.push_back(body);
         mks_.push_back(body.mk);
         (void)index;
@@ -163,7 +172,16 @@ void FloatingSystem::advance(double t, double h, const std::vector<Vec3>& force,
         world_->set_state(int(i), s);
     }
     if (t < ft_pause_) return;
-    world_->step(h, force_, torque_);
+    bool external = false;
+    for (const Body& b : bodies_) external = external || !b.linearforce.empty() || !b.angularforce.empty();
+    if (external) {
+        std::vector<Vec3> f = force_, tq = torque_;
+        add_external(t, f, tq);
+        world_->step(h, f, tq);
+    } else {
+        world_->step(h, force_, torque_);
+    }
+    impose_velocities(t, h);
     if (!planar_) return;
     // 2-D: the motors hold y, w_x, w_z to within ODE's constraint compliance (~1e-9);
     // project them back exactly so the body stays in its plane over 1e5 steps.
@@ -173,6 +191,58 @@ void FloatingSystem::advance(double t, double h, const std::vector<Vec3>& force,
         s.linear_velocity.y() = 0;
         s.angular_velocity.x() = s.angular_velocity.z() = 0;
         s.orientation = Eigen::Quaterniond(s.orientation.w(), 0, s.orientation.y(), 0).normalized();
+        world_->set_state(int(i), s);
+    }
+}
+
+namespace {
+// A list's value at t with its "none" components as 0 (no force there).
+Vec3 given_or_zero(const VectorSeries& s, double t) {
+    Vec3 v = s.at(t);
+    for (int c = 0; c < 3; ++c)
+        if (std::isnan(v[c])) v[c] = 0;
+    return v;
+}
+}  // namespace
+
+void FloatingSystem::add_external(double t, std::vector<Vec3>& force, std::vector<Vec3>& torque) const {
+    for (std::size_t i = 0; i < bodies_.size(); ++i) {
+        if (!bodies_[i].linearforce.empty()) force[i] += given_or_zero(bodies_[i].linearforce, t);
+        if (!bodies_[i].angularforce.empty()) torque[i] += given_or_zero(bodies_[i].angularforce, t);
+    }
+}
+
+void FloatingSystem::impose_velocities(double t, double h) {
+    for (std::size_t i = 0; i < bodies_.size(); ++i) {
+        const Body& b = bodies_[i];
+        if (b.linearvel.empty() && b.angularvel.empty()) continue;
+        BodyState s = world_->state(int(i));
+        const BodyState& s0 = start_[i];
+        // A component held by translationDOF/rotationDOF stays held, as in DualSPHysics,
+        // where the constraints are applied after the imposed velocity.
+        if (!b.linearvel.empty()) {
+            const Vec3 v = b.linearvel.at(t);
+            for (int c = 0; c < 3; ++c) {
+                if (std::isnan(v[c]) || b.translation_dof[c] == 0) continue;
+                s.linear_velocity[c] = v[c];
+                s.center[c] = s0.center[c] + h * v[c];
+            }
+        }
+        if (!b.angularvel.empty()) {
+            const Vec3 w = b.angularvel.at(t);
+            bool given = false;
+            for (int c = 0; c < 3; ++c) {
+                if (std::isnan(w[c]) || b.rotation_dof[c] == 0) continue;
+                s.angular_velocity[c] = w[c];
+                given = true;
+            }
+            if (given) {  // the turn over h at the body's new angular velocity, from t
+                const Vec3 turn = h * s.angular_velocity;
+                const double angle = turn.norm();
+                s.orientation = angle > 0 ? (Eigen::Quaterniond(Eigen::AngleAxisd(angle, turn / angle)) * s0.orientation).normalized()
+                                          : s0.orientation;
+            }
+        }
         world_->set_state(int(i), s);
     }
 }

@@ -5,6 +5,8 @@
 // solver. Lengths in m, times in s, densities in kg/m^3, SI throughout.
 #pragma once
 
+#include "surge/core/vector_series.hpp"
+
 #include <Eigen/Core>
 
 #include <array>
@@ -292,6 +294,9 @@ struct FloatingBody {
     Vec3 rotation_dof{1, 1, 1};
     Vec3 linvelini{0, 0, 0};
     Vec3 angvelini{0, 0, 0};           // rad/s
+    // Imposed velocities (linearvel m/s, angularvel rad/s; NaN components are free) and
+    // external force (linearforce, N) and torque (angularforce, N m), world axes, over time.
+    VectorSeries linearvel, angularvel, linearforce, angularforce;
     // Contact (execution/special/chrono); negative means "not given".
     double kfric = -1;
     double sfric = -1;

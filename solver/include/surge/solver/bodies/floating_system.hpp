@@ -40,8 +40,11 @@ public:
 
     void begin_step();
     // Moves every body from the state saved by begin_step() by h under the fluid forces
-    // and torques (about each centre), gravity and contacts. Before FtPause (t < ft_pause)
-    // the bodies are held where they are, at rest.
+    // and torques (about each centre), gravity, contacts and the case's external forces
+    // (linearforce, angularforce at t). Velocity components the case imposes (linearvel,
+    // angularvel at t, as DualSPHysics takes them at the step's start) replace what the
+    // forces give, and the body moves with them over h. Before FtPause (t < ft_pause) the
+    // bodies are held where they are, at rest.
     void advance(double t, double h, const std::vector<Vec3>& force, const std::vector<Vec3>& torque);
 
     RigidPose pose(int body) const;
@@ -57,7 +60,13 @@ private:
         int mk = 0, mkbound = 0;
         double mass = 0;
         Vec3 center0{0, 0, 0};
+        Vec3 translation_dof{1, 1, 1}, rotation_dof{1, 1, 1};
+        VectorSeries linearvel, angularvel, linearforce, angularforce;
     };
+    // The external forces and torques at t added to the fluid's (empty lists: the fluid's).
+    void add_external(double t, std::vector<Vec3>& force, std::vector<Vec3>& torque) const;
+    // Replaces the imposed velocity components at t of the bodies just stepped by h.
+    void impose_velocities(double t, double h);
     std::vector<Body> bodies_;
     std::vector<int> mks_;
     std::vector<BodyState> start_;

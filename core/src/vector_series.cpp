@@ -1,0 +1,27 @@
+// VectorSeries::at: DualSPHysics' piecewise-linear reading of a time list (vector_series.hpp).
+#include "surge/core/vector_series.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace surge {
+
+Eigen::Vector3d VectorSeries::at(double t) const {
+    if (time.empty()) return Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
+    if (t <= time.front()) return value.front();
+    if (t >= time.back()) return value.back();
+    // The first time after t; the one before it is the last time <= t, so of a time given
+    // twice the second entry starts the next interval (a jump).
+    const std::size_t next = std::size_t(std::upper_bound(time.begin(), time.end(), t) - time.begin());
+    const std::size_t prev = next - 1;
+    const double f = (t - time[prev]) / (time[next] - time[prev]);
+    Eigen::Vector3d v;
+    for (int c = 0; c < 3; ++c) {
+        const double a = value[prev][c], b = value[next][c];
+        v[c] = std::isnan(a) ? a : std::isnan(b) ? a : a + (b - a) * f;
+    }
+    return v;
+}
+
+}  // namespace surge
