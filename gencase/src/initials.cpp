@@ -174,6 +174,28 @@ void read_initials(CaseXml& x, const Elem* e, std::vector<InitialOp>& ops) {
     });
 }
 
+void read_initialize(CaseXml& x, const Elem* e, std::vector<InitialOp>& ops) {
+    if (!attr_bool(x.ctx, e, "active", true)) return;
+    for_children(x.ctx, e,
+                 {"fluidvelocity", "boundnormal_set", "boundnormal_plane", "boundnormal_sphere", "boundnormal_cylinder"},
+                 [&](const Elem* k) {
+        if (!attr_bool(x.ctx, k, "active", true)) return;
+        if (std::string(k->Name()) == "fluidvelocity") {   // the format of initials' <velocity>
+            InitialOp op;
+            op.elem = k;
+            read_mks(x, k, op, false);
+            read_onlypos(x, k, op);
+            read_velocity(x, k, op);
+            ops.push_back(op);
+            return;
+        }
+        std::string what = "initialize <" + std::string(k->Name());
+        if (has_attr(k, "mkbound")) what += " mkbound=\"" + shown(attr_str(k, "mkbound"), 40) + "\"";
+        x.notes.push_back(what + "> (line " + std::to_string(k->GetLineNum()) +
+                          "): not applied: Surge computes every boundary particle's normal from the drawn solids");
+    });
+}
+
 namespace {
 bool sets_density(const InitialOp& op) {
     return op.kind == InitialOp::Kind::Density || op.kind == InitialOp::Kind::DensityGradient ||
@@ -275,7 +297,8 @@ void apply_initials(CaseXml& x, CaseModel& m, std::vector<InitialOp>& ops, bool 
         else
             what = "moved at random by up to (" + g4(op.d.x()) + ", " + (m.dim == 2 ? "0" : g4(op.d.y())) + ", " +
                    g4(op.d.z()) + ") m";
-        x.notes.push_back("initials <" + std::string(op.elem->Name()) + "> (line " + std::to_string(op.elem->GetLineNum()) +
+        const std::string section = op.elem->Parent()->ToElement()->Name();   // initials or initialize
+        x.notes.push_back(section + " <" + op.elem->Name() + "> (line " + std::to_string(op.elem->GetLineNum()) +
                           "): " + what + " for " + std::to_string(op.applied) + " particles");
     }
 }

@@ -26,6 +26,12 @@ namespace surge::gencase {
 // Reads <initials> into x.initials (InitialOp, case_reader.hpp).
 void read_initials(CaseXml& x, const xml::Elem* e, std::vector<InitialOp>& ops);
 
+// Reads execution/special/initialize (DualSPHysics' _FmtXML_Initialize): each
+// <fluidvelocity> (the format of initials' <velocity>) becomes one more operation after
+// casedef/initials' (DualSPHysics applies it as the run starts: the same particles at t = 0);
+// each <boundnormal_*> gets a note, Surge computing the normals from the drawn solids.
+void read_initialize(CaseXml& x, const xml::Elem* e, std::vector<InitialOp>& ops);
+
 // Applies the operations to m.particles and adds one note each: those on positions and
 // velocities (densities false), before the densities are set; the density ones (densities
 // true), after.

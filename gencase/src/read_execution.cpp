@@ -1,6 +1,7 @@
 // execution: parameters (keys as DualSPHysics), simulationdomain, and special: gauges,
 // chrono; wavepaddles and damping are read in read_waves.cpp.
 #include "case_reader.hpp"
+#include "initials.hpp"
 #include "xml_schema.hpp"
 
 #include <algorithm>
@@ -462,10 +463,11 @@ void read_execution(CaseXml& x, const Elem* e, CaseModel& m) {
             read_parameters(x, k, m);
             return;
         }
-        at_most_once(x.ctx, k, {"wavepaddles", "damping", "gauges", "chrono", "surge"});
-        for_children(x.ctx, k, {"wavepaddles", "damping", "gauges", "chrono", "surge"}, [&](const Elem* s) {
+        at_most_once(x.ctx, k, {"wavepaddles", "damping", "gauges", "chrono", "initialize", "surge"});
+        for_children(x.ctx, k, {"wavepaddles", "damping", "gauges", "chrono", "initialize", "surge"}, [&](const Elem* s) {
             const std::string n = s->Name();
             if (n == "wavepaddles") read_wavepaddles(x, s, m);
+            else if (n == "initialize") read_initialize(x, s, x.initials);   // after casedef/initials
             else if (n == "damping") read_damping(x, s, m);
             else if (n == "gauges") read_gauges(x, s, m);
             else if (n == "chrono") read_chrono(x, s, m);

@@ -193,6 +193,28 @@ std::vector<Rule> motion_rules() {
 // casedef/initials as gencase reads them (velocity, moverandom, move, densityuniform): the
 // selection box and displacements are lengths, velocities scale as velocities; the profiles'
 // z are lengths and their v velocities.
+// execution/special/initialize: <fluidvelocity> is initials' <velocity> under another name;
+// the normals options' points and radii are lengths, their normals directions.
+std::vector<Rule> initials_rules();
+std::vector<Rule> initialize_rules() {
+    std::vector<Rule> out;
+    for (Rule r : initials_rules())
+        if (r.name == "velocity") r.name = "fluidvelocity", out.push_back(r);
+    const std::vector<Attr> select = {{"mkbound", Dim::Text}, {"active", Dim::Text}};
+    const Rule onlypos{"onlypos", {{"active", Dim::Text}}, {vec("posmin", Dim::Length), vec("posmax", Dim::Length)}};
+    const Rule normal = {"normal", {{"x", Dim::None}, {"y", Dim::None}, {"z", Dim::None}, {"auto", Dim::Text}}, {}};
+    const Rule point = {"point", {{"x", Dim::Length}, {"y", Dim::Length}, {"z", Dim::Length}, {"auto", Dim::Text}}, {}};
+    out.push_back({"boundnormal_set", select, {normal, onlypos}});
+    out.push_back({"boundnormal_plane", select, {point, normal, {"maxdisth", {{"v", Dim::None}}, {}}, onlypos}});
+    // DualSPHysics 5.0 writes <radius v=".."/> and <inside v=".."/>; value= read the same.
+    const Rule radius{"radius", {{"v", Dim::Length}, {"value", Dim::Length}}, {}};
+    const Rule inside{"inside", {{"v", Dim::Text}, {"value", Dim::Text}}, {}};
+    out.push_back({"boundnormal_sphere", select, {vec("center", Dim::Length), radius, inside, onlypos}});
+    out.push_back({"boundnormal_cylinder", select,
+                   {vec("center1", Dim::Length), vec("center2", Dim::Length), radius, inside, onlypos}});
+    return out;
+}
+
 std::vector<Rule> initials_rules() {
     const Rule onlypos{"onlypos", {{"active", Dim::Text}}, {vec("posmin", Dim::Length), vec("posmax", Dim::Length)}};
     const std::vector<Attr> select = {{"mkfluid", Dim::Text}, {"mkbound", Dim::Text}, {"active", Dim::Text}};
@@ -314,6 +336,7 @@ std::vector<Rule> execution_rules() {
             {"piston", {{"active", Dim::Text}}, with(regular_paddle, piston_only)},
             {"flap", {{"active", Dim::Text}}, with(regular_paddle, hinge)},
             {"flap_spectrum", {{"active", Dim::Text}}, with(spectrum_paddle, hinge)}}},
+          {"initialize", {{"active", Dim::Text}}, initialize_rules()},
           {"damping",
            {{"active", Dim::Text}},
            // redumax is a rate (1/s): dt redumax is what must stay the same.

@@ -74,6 +74,11 @@ std::vector<Rule> make_rules() {
         {"casedef/motion/objreal/mvpathfile/movecenter", Use::Differs,
          "true (Surge's default): the center travels with the path and the body turns about it; false: the body travels, "
          "then turns about the fixed center"},
+        // execution/special/initialize: fluidvelocity applied; the normals replaced
+        {"execution/special/initialize/boundnormal_set", Use::Differs, normals_instead},
+        {"execution/special/initialize/boundnormal_plane", Use::Differs, normals_instead},
+        {"execution/special/initialize/boundnormal_sphere", Use::Differs, normals_instead},
+        {"execution/special/initialize/boundnormal_cylinder", Use::Differs, normals_instead},
         // normals: read, each option replaced by normals from the geometry
         {"casedef/normals", Use::Differs, "read; Surge computes the mDBC normals from the drawn geometry, each option below says what it does instead"},
         {"casedef/normals/norgeometry", Use::Differs,

@@ -378,6 +378,47 @@ TEST(GencaseDsphCompat, InitialsVelocityProfilesAndMoveRandom) {
               std::string::npos);
 }
 
+// execution/special/initialize (DualSPHysics' _FmtXML_Initialize): <fluidvelocity> has the
+// format of initials' <velocity> and is applied after them (DualSPHysics applies it as the
+// run starts), so on mkfluid 0 below x = 0.5 its uniform 0.25 m/s replaces the initials'
+// linear profile vx = z / 0.4; a <boundnormal_set> gets a note (Surge computes the normals).
+TEST(GencaseDsphCompat, InitializeFluidVelocityAfterTheInitialsAndNormalsNoted) {
+    surge::test::TempDir d;
+    surge::gencase::GenStats st;
+    const std::string section =
+        "<special><initialize>"
+        "<fluidvelocity mkfluid=\"0\"><direction x=\"1\" y=\"0\" z=\"0\" /><velocity v=\"0.25\" />"
+        "<onlypos><posmax x=\"0.5\" y=\"1\" z=\"1\" /></onlypos></fluidvelocity>"
+        "<fluidvelocity mkfluid=\"1\" active=\"false\"><velocity v=\"9\" /></fluidvelocity>"
+        "<boundnormal_set mkbound=\"0\"><normal x=\"0\" y=\"0\" z=\"1\" /></boundnormal_set>"
+        "</initialize></special>\n        <parameters>";
+    const auto m = gen_text(d, variant("CaseInitials_Def.xml", {{"<parameters>", section}}), &st);
+    const auto& p = m.particles;
+    std::size_t set = 0, profile = 0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        if (p.type[i] != ParticleType::Fluid || p.mk[i] != 1) continue;   // mkfluid 0
+        const double x = p.pos[3 * i], z = p.pos[3 * i + 2];
+        if (x <= 0.5) {
+            ++set;
+            ASSERT_EQ(p.vel[3 * i], 0.25f) << "x " << x << " z " << z;
+        } else {
+            ++profile;
+            ASSERT_NEAR(p.vel[3 * i], z / 0.4, 1e-6) << "x " << x << " z " << z;
+        }
+    }
+    EXPECT_EQ(set, 25u * 20);       // x = 0.02 .. 0.50
+    EXPECT_EQ(profile, 25u * 20);   // x = 0.52 .. 1.00
+    EXPECT_TRUE(has_note(st, "initialize <boundnormal_set mkbound=\"0\"> (line "));
+    EXPECT_TRUE(has_note(st, "not applied: Surge computes every boundary particle's normal from the drawn solids"));
+    EXPECT_NE(error_of(variant("CaseInitials_Def.xml",
+                               {{"<parameters>", "<special><initialize><fluidvelocity mkbound=\"0\"><velocity v=\"1\" />"
+                                                 "</fluidvelocity></initialize></special><parameters>"}}))
+                  .find("<fluidvelocity>: applies to fluid only (mkfluid)"), std::string::npos);
+    EXPECT_NE(error_of(variant("CaseInitials_Def.xml",
+                               {{"<parameters>", "<special><initialize><fluidpressure mkfluid=\"0\" /></initialize></special><parameters>"}}))
+                  .find("<fluidpressure>"), std::string::npos);
+}
+
 // velocity3: the parabola through (z, v), (z2, v2), (z3, v3), extrapolated as DualSPHysics does.
 TEST(GencaseDsphCompat, InitialsParabolicProfile) {
     surge::test::TempDir d;

@@ -203,7 +203,12 @@ Kind expected_kind(const XMLElement* e, const std::string& a) {
     if (el == "posmin" || el == "posmax") return Kind::DomainLength;
     // casedef/initials: velocities, the profiles' heights, displacements
     if (el == "velocity" && up == "initials" && is_xyz(a)) return Kind::Velocity;
-    if ((el == "velocity" && up == "velocity") || el == "velocity2" || el == "velocity3") {
+    // execution/special/initialize: fluidvelocity as initials' velocity; the normals' points
+    if ((up == "boundnormal_plane" && el == "point") || el == "center1" || el == "center2")
+        if (is_xyz(a)) return Kind::Length;
+    if (up == "boundnormal_sphere" || up == "boundnormal_cylinder")
+        if (el == "radius" && (v || a == "v")) return Kind::Length;
+    if ((el == "velocity" && (up == "velocity" || up == "fluidvelocity")) || el == "velocity2" || el == "velocity3") {
         if (a[0] == 'v') return Kind::Velocity;
         if (a[0] == 'z') return Kind::Length;
     }
@@ -556,12 +561,21 @@ TEST(Scale, InitialsScaleAsTheirDimensions) {
                              "<pos2 x=\"0\" y=\"0\" z=\"0.4\" rhop=\"1004\" /><onlypos><posmin x=\"0.6\" /></onlypos></densitygradient>"
                              "<densitydepth mkfluid=\"1\"><posswl x=\"0\" y=\"0\" z=\"0.5\" /><gravity x=\"0\" y=\"0\" z=\"-9.81\" />"
                              "<b value=\"2e5\" /></densitydepth>\n            ");
+    // execution/special/initialize: a fluidvelocity (its profile's v and z) and the normals.
+    const std::string params = "<parameters>";
+    ASSERT_NE(xml.find(params), std::string::npos);
+    xml.insert(xml.find(params), "<special><initialize><fluidvelocity mkfluid=\"0\"><direction x=\"1\" y=\"0\" z=\"0\" />"
+                                 "<velocity2 v=\"0.1\" v2=\"0.3\" z=\"0\" z2=\"0.4\" /><onlypos><posmax x=\"0.5\" /></onlypos>"
+                                 "</fluidvelocity><boundnormal_plane mkbound=\"0\"><point x=\"0\" y=\"0\" z=\"0.01\" />"
+                                 "<normal x=\"0\" y=\"0\" z=\"1\" /><maxdisth v=\"2\" /></boundnormal_plane>"
+                                 "<boundnormal_sphere mkbound=\"0\"><center x=\"0.5\" y=\"0\" z=\"0.5\" /><radius v=\"0.2\" />"
+                                 "</boundnormal_sphere></initialize></special>\n        ");
     surge::test::write_file(d / "ini.xml", xml);
     const auto r = scale(d / "ini.xml", "20", d / "ini_x20.xml");
     ASSERT_EQ(r.exit_code, 0) << r.output;
     const Compared c = compare_files(d / "ini.xml", d / "ini_x20.xml", 2);
     EXPECT_TRUE(c.tally.problems.empty()) << join(c.tally.problems);
-    EXPECT_GE(c.tally.count(Kind::Velocity), 8);   // x, y, z of two vectors, v and v2
+    EXPECT_GE(c.tally.count(Kind::Velocity), 10);  // x, y, z of two vectors, v and v2 twice
     EXPECT_EQ(c.tally.count(Kind::Pressure), 1);   // densitydepth's b
     expect_same_particles_scaled(d / "ini.xml", d / "ini_x20.xml", d);
     const auto ma = surge::read_case_file((d / "orig_case/case.h5").string());
