@@ -82,6 +82,7 @@ struct CaseXml {
     // options it reads but does otherwise (printed as "note:" lines, kept in the summary).
     std::vector<std::string> notes;
     std::vector<InitialOp> initials;
+    bool shifting_parameter_given = false;   // execution/parameters Shifting (read_shifting notes an override)
     // mvrotadvfile / mvpathfile segments whose file turns the body about x or z, checked
     // against the case's dimension once the definition is read (2-D turns about y only).
     std::vector<const xml::Elem*> off_plane_turns;
@@ -101,6 +102,7 @@ void read_execution(CaseXml& x, const xml::Elem* e, CaseModel& m);
 void read_wavepaddles(CaseXml& x, const xml::Elem* e, CaseModel& m);   // read_waves.cpp
 void read_damping(CaseXml& x, const xml::Elem* e, CaseModel& m);
 void read_normals(CaseXml& x, const xml::Elem* e);
+void read_shifting(CaseXml& x, const xml::Elem* e, CaseModel& m);   // read_shifting.cpp, after the parameters
 
 // "0,2-3" -> {0, 2, 3}: mk lists as DualSPHysics writes them (floating, links). Values at or
 // above limit are left out (a range "1-1000" names whatever mks exist); anything else that

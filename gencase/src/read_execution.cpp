@@ -145,7 +145,7 @@ void read_parameters(CaseXml& x, const Elem* e, CaseModel& m) {
             if (integer() != 0)
                 fail(x.ctx, k, "parameter NoPenetration 1 (DualSPHysics' penetration control) is not supported (expected 0)");
         }
-        else if (key == "Shifting") p.shifting = integer();
+        else if (key == "Shifting") p.shifting = integer(), x.shifting_parameter_given = true;
         else if (key == "ShiftCoef") p.shift_coef = num();
         else if (key == "ShiftTFS") p.shift_tfs = num();
         else if (key == "RiemannSolver") { p.riemann_solver = integer(); riemann = k; }
@@ -457,16 +457,19 @@ void read_chrono(CaseXml& x, const Elem* e, CaseModel& m) {
 }  // namespace
 
 void read_execution(CaseXml& x, const Elem* e, CaseModel& m) {
+    const Elem* shifting = nullptr;
     at_most_once(x.ctx, e, {"special", "parameters"});
     for_children(x.ctx, e, {"special", "parameters"}, [&](const Elem* k) {
         if (std::string(k->Name()) == "parameters") {
             read_parameters(x, k, m);
             return;
         }
-        at_most_once(x.ctx, k, {"wavepaddles", "damping", "gauges", "chrono", "initialize", "surge"});
-        for_children(x.ctx, k, {"wavepaddles", "damping", "gauges", "chrono", "initialize", "surge"}, [&](const Elem* s) {
+        at_most_once(x.ctx, k, {"wavepaddles", "damping", "gauges", "chrono", "initialize", "shifting", "surge"});
+        for_children(x.ctx, k, {"wavepaddles", "damping", "gauges", "chrono", "initialize", "shifting", "surge"},
+                     [&](const Elem* s) {
             const std::string n = s->Name();
             if (n == "wavepaddles") read_wavepaddles(x, s, m);
+            else if (n == "shifting") shifting = s;   // read once the parameters are
             else if (n == "initialize") read_initialize(x, s, x.initials);   // after casedef/initials
             else if (n == "damping") read_damping(x, s, m);
             else if (n == "gauges") read_gauges(x, s, m);
@@ -474,6 +477,7 @@ void read_execution(CaseXml& x, const Elem* e, CaseModel& m) {
             // <surge>: Surge-only settings, read by the solver from the XML copy (none yet).
         });
     });
+    if (shifting) read_shifting(x, shifting, m);   // it wins over the parameters Shifting, ShiftCoef, ShiftTFS
 }
 
 }  // namespace surge::gencase

@@ -419,6 +419,56 @@ TEST(GencaseDsphCompat, InitializeFluidVelocityAfterTheInitialsAndNormalsNoted) 
                   .find("<fluidpressure>"), std::string::npos);
 }
 
+// CaseShiftingZones_Def.xml: DualSPHysics' <shifting> section (mode 3, coefficient,
+// fsthreshold, two zones). The section wins over the parameter Shifting 0 (a note); a zone
+// by size is that box; one by vecx/vecy/vecz turned by -45 degrees about point1 -> point2 =
+// +y is turned as DualSPHysics' MatrixRot turns it: by +45 degrees about +y (right-hand
+// rule), so vecx (0.3, 0, 0) becomes 0.3 (cos 45, 0, -sin 45) and vecz 0.3 (sin 45, 0, cos 45).
+TEST(GencaseDsphCompat, ShiftingSectionAndItsZones) {
+    surge::gencase::GenStats st;
+    const auto m = surge::gencase::generate_case(case_file("CaseShiftingZones_Def.xml").string(), {}, &st);
+    const auto& p = m.parameters;
+    EXPECT_EQ(p.shifting, 3);
+    EXPECT_EQ(p.shift_coef, -2.0);
+    EXPECT_EQ(p.shift_tfs, 1.5);
+    ASSERT_EQ(p.shifting_zones.size(), 2u);
+    const auto& a = p.shifting_zones[0];
+    EXPECT_EQ(a.origin, Vec3(0, 0, 0));
+    EXPECT_EQ(a.ex, Vec3(0.15, 0, 0));
+    EXPECT_EQ(a.ez, Vec3(0, 0, 0.8));
+    const auto& b = p.shifting_zones[1];
+    const double c = 0.3 * std::sqrt(0.5);
+    EXPECT_NEAR((b.origin - Vec3(0.6, -0.5, 0)).norm(), 0, 1e-12);
+    EXPECT_NEAR((b.ex - Vec3(c, 0, -c)).norm(), 0, 1e-12);
+    EXPECT_NEAR((b.ey - Vec3(0, 1, 0)).norm(), 0, 1e-12);
+    EXPECT_NEAR((b.ez - Vec3(c, 0, c)).norm(), 0, 1e-12);
+    EXPECT_TRUE(has_note(st, "special <shifting> (line 54): mode 3 replaces the parameter Shifting 0"));
+
+    const std::string f = "CaseShiftingZones_Def.xml";
+    {   // mode 0: off, the rest not read (as DualSPHysics), the zones too.
+        surge::test::TempDir d;
+        const auto m0 = gen_text(d, variant(f, {{"<mode value=\"3\"", "<mode value=\"0\""}}));
+        EXPECT_EQ(m0.parameters.shifting, 0);
+        EXPECT_TRUE(m0.parameters.shifting_zones.empty());
+    }
+    {   // without coefficient and fsthreshold: the section's defaults, -2 and 0.
+        surge::test::TempDir d;
+        const auto m1 = gen_text(d, variant(f, {{"<fsthreshold value=\"1.5\" comment=\"Threshold to detect free surface (2-D: 1.5)\" />", ""},
+                                                {"<parameter key=\"Shifting\" value=\"0\" />",
+                                                 "<parameter key=\"ShiftTFS\" value=\"1.2\" />"}}));
+        EXPECT_EQ(m1.parameters.shift_tfs, 0.0);
+    }
+    EXPECT_NE(error_of(variant(f, {{"<mode value=\"3\"", "<mode value=\"4\""}}))
+                  .find(":55: <mode>: mode value=\"4\" (expected 0 none, 1 ignore boundary, 2 ignore fixed or 3 full)"),
+              std::string::npos);
+    EXPECT_NE(error_of(variant(f, {{"anglesunits=\"degrees\"", "anglesunits=\"deg\""}}))
+                  .find("<rotateaxis>: anglesunits=\"deg\" (expected degrees or radians"), std::string::npos);
+    EXPECT_NE(error_of(variant(f, {{"<size x=\"0.15\" y=\"0\" z=\"0.8\" />", "<size x=\"0.15\" y=\"0\" z=\"0\" />"}}))
+                  .find("<shiftingzone>: the zone is flat (its x-z area is 0"), std::string::npos);
+    EXPECT_NE(error_of(variant(f, {{"<vecz x=\"0\" y=\"0\" z=\"0.3\" />", ""}})).find("<shiftingzone>: missing <vecz>"),
+              std::string::npos);
+}
+
 // velocity3: the parabola through (z, v), (z2, v2), (z3, v3), extrapolated as DualSPHysics does.
 TEST(GencaseDsphCompat, InitialsParabolicProfile) {
     surge::test::TempDir d;

@@ -8,6 +8,7 @@
 //     implementation's table, and both files are compared attribute by attribute.
 //  3. Bad input: one error line naming what is wrong, exit code != 0, no output file.
 #include "surge/core/case_file.hpp"
+#include "surge/gencase/gencase.hpp"
 #include "surge/gencase/shape.hpp"
 #include "test_support.hpp"
 
@@ -203,6 +204,11 @@ Kind expected_kind(const XMLElement* e, const std::string& a) {
     if (el == "posmin" || el == "posmax") return Kind::DomainLength;
     // casedef/initials: velocities, the profiles' heights, displacements
     if (el == "velocity" && up == "initials" && is_xyz(a)) return Kind::Velocity;
+    // execution/special/shifting: the zones' corners and edges, the rotation axis' points
+    if (up == "shiftingzone" && is_xyz(a) &&
+        (el == "posref" || el == "size" || el == "vecx" || el == "vecy" || el == "vecz"))
+        return Kind::Length;
+    if (up == "rotateaxis" && (el == "point1" || el == "point2") && is_xyz(a)) return Kind::Length;
     // execution/special/initialize: fluidvelocity as initials' velocity; the normals' points
     if ((up == "boundnormal_plane" && el == "point") || el == "center1" || el == "center2")
         if (is_xyz(a)) return Kind::Length;
@@ -618,6 +624,29 @@ TEST(Scale, FloatingTimeListsScaleAsTheirDimensions) {
     EXPECT_NE(refused.output.find("<linearforce>: file=\"CaseFloatingImposed_force.csv\": surge scale does not rewrite "
                                   "this data file; give its rows inline (<force time="), std::string::npos) << refused.output;
     EXPECT_FALSE(fs::exists(d / "file_form_x20.xml"));
+}
+
+// execution/special/shifting (tests/gencase/cases/CaseShiftingZones_Def.xml): the zones'
+// corners, edges and rotation axes are lengths; mode, coefficient, fsthreshold and the
+// angle stay. The scaled case's zones are the original's at S times.
+TEST(Scale, ShiftingZonesScaleAsLengths) {
+    TempDir d;
+    const fs::path src = surge::test::source_dir() / "tests/gencase/cases/CaseShiftingZones_Def.xml";
+    const auto r = scale(src, "20", d / "sz_x20.xml");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const Compared c = compare_files(src, d / "sz_x20.xml", 2);
+    EXPECT_TRUE(c.tally.problems.empty()) << join(c.tally.problems);
+    const auto a = surge::gencase::generate_case(src.string(), {});
+    const auto b = surge::gencase::generate_case((d / "sz_x20.xml").string(), {});
+    ASSERT_EQ(b.parameters.shifting_zones.size(), 2u);
+    for (int k = 0; k < 2; ++k) {
+        const auto& za = a.parameters.shifting_zones[k];
+        const auto& zb = b.parameters.shifting_zones[k];
+        EXPECT_NEAR((zb.origin - kS * za.origin).norm(), 0, 1e-9);
+        EXPECT_NEAR((zb.ex - kS * za.ex).norm(), 0, 1e-9);
+        EXPECT_NEAR((zb.ez - kS * za.ez).norm(), 0, 1e-9);
+    }
+    EXPECT_EQ(b.parameters.shift_tfs, a.parameters.shift_tfs);
 }
 
 // The wave examples: a regular and an irregular piston, a damping zone, swl gauges; a regular

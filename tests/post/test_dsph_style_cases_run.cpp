@@ -165,3 +165,37 @@ TEST(DsphStyleCases, FloatingBodiesWithImposedVelocityAndExternalForceRun) {
     EXPECT_GT(pushed, push / 4);
     EXPECT_LT(std::fabs(alone), push / 10);
 }
+
+// CaseShiftingZones_Def.xml (tests/gencase/cases): a dam break with DualSPHysics' <shifting>
+// section, shifted only inside its two zones. Over 0.1 s the run keeps every fluid particle,
+// says in its log where it shifts, and differs from the same case shifted everywhere (its
+// zones switched off) and from the unshifted one (mode 0): the zones reach the solver.
+TEST(DsphStyleCases, ShiftingZonesOfTheSpecialSectionRun) {
+    const std::string xml = test::read_file(case_xml("CaseShiftingZones_Def.xml"));
+    auto edited = [&](const std::string& from, const std::string& to, bool all) {
+        std::string s = xml;
+        for (auto at = s.find(from); at != std::string::npos; at = all ? s.find(from, at + to.size()) : std::string::npos)
+            s.replace(at, from.size(), to);
+        return s;
+    };
+    test::TempDir zones, everywhere, off;
+    std::ofstream(zones.path() / "c_Def.xml") << xml;
+    std::ofstream(everywhere.path() / "c_Def.xml") << edited("<shiftingzone>", "<shiftingzone active=\"false\">", true);
+    std::ofstream(off.path() / "c_Def.xml") << edited("<mode value=\"3\"", "<mode value=\"0\"", false);
+    const std::string args = "--tmax 0.1 --tout 0.1 --threads 2";
+    const post::RunFolder a(test::gencase_and_run_file(zones.path(), zones.path() / "c_Def.xml", args));
+    const post::RunFolder b(test::gencase_and_run_file(everywhere.path(), everywhere.path() / "c_Def.xml", args));
+    const post::RunFolder c(test::gencase_and_run_file(off.path(), off.path() / "c_Def.xml", args));
+    EXPECT_NE(test::read_file(a.dir() / "out/run.log").find("Shifting 3 (ShiftCoef -2, ShiftTFS 1.5), in 2 zone(s) only"),
+              std::string::npos);
+    EXPECT_NE(test::read_file(b.dir() / "out/run.log").find("Shifting 3 (ShiftCoef -2, ShiftTFS 1.5), everywhere"),
+              std::string::npos);
+    ASSERT_EQ(a.part_files().size(), 2u);
+    const post::Part pa = a.read(1), pb = b.read(1), pc = c.read(1), p0 = a.read(0);
+    ASSERT_EQ(pa.size(), p0.size());
+    std::size_t fluid0 = 0, fluid = 0;
+    for (std::size_t i = 0; i < p0.size(); ++i) fluid0 += p0.type[i] == ParticleType::Fluid, fluid += pa.type[i] == ParticleType::Fluid;
+    EXPECT_EQ(fluid, fluid0);
+    EXPECT_NE(pa.pos, pb.pos);
+    EXPECT_NE(pa.pos, pc.pos);
+}

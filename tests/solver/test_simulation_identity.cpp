@@ -7,6 +7,8 @@
 #include "test_support.hpp"
 
 #include <gtest/gtest.h>
+
+#include <algorithm>
 #include <omp.h>
 
 #include <cstring>
@@ -115,6 +117,37 @@ TEST(SimulationIdentity, ShiftingOffIsThePlainRunAndOnMovesParticles) {
     expect_identical(a, b);
     const auto c = run_steps(case_variant(4), 2, 150);
     EXPECT_FALSE(same_bits(a.pos, c.pos));
+}
+
+// Shifting zones (execution/special/shifting/shiftingzone): a fluid particle outside every
+// zone gets no shift. A zone no particle enters makes the run the unshifted one, bit for bit;
+// a zone around the whole tank makes it the run without zones; one around the left half
+// of the fluid is neither.
+TEST(SimulationIdentity, ShiftingZonesLimitTheShiftToTheFluidInside) {
+    const CaseModel on = case_variant(4);
+    CaseModel off = on;
+    off.parameters.shifting = 0;
+    auto with_zone = [&](const Vec3& origin, const Vec3& size) {
+        CaseModel m = on;
+        ShiftingZone z;
+        z.origin = origin;
+        z.ex = Vec3(size.x(), 0, 0), z.ey = Vec3(0, size.y(), 0), z.ez = Vec3(0, 0, size.z());
+        m.parameters.shifting_zones = {z};
+        return m;
+    };
+    std::vector<double> xs;
+    for (std::size_t i = 0; i < on.particles.size(); ++i)
+        if (on.particles.type[i] == ParticleType::Fluid) xs.push_back(on.particles.pos[3 * i]);
+    std::sort(xs.begin(), xs.end());
+    const double middle = xs[xs.size() / 2];
+    const auto a = run_steps(on, 2, 150), b = run_steps(off, 2, 150);
+    const auto nowhere = run_steps(with_zone(Vec3(10, -1, 10), Vec3(1, 2, 1)), 2, 150);
+    const auto everywhere = run_steps(with_zone(Vec3(-1, -1, -1), Vec3(3, 2, 3)), 2, 150);
+    const auto left = run_steps(with_zone(Vec3(-1, -1, -1), Vec3(1 + middle, 2, 3)), 2, 150);
+    expect_identical(nowhere, b);
+    expect_identical(everywhere, a);
+    EXPECT_FALSE(same_bits(left.pos, a.pos));
+    EXPECT_FALSE(same_bits(left.pos, b.pos));
 }
 
 // RiemannSolver 1 changes the run it is added to (the laminar case of variant 6 without it).

@@ -289,6 +289,10 @@ void Session::log_settings() {
           << ": the low-dissipation Riemann momentum dissipation (Zhang, Hu & Adams 2017) in place of "
              "the artificial viscosity"
           << (p.riemann_solver == 2 ? ", and their density dissipation in place of DensityDT" : "");
+    if (p.shifting != 0)
+        s << "\n  Shifting " << p.shifting << " (ShiftCoef " << p.shift_coef << ", ShiftTFS " << p.shift_tfs << "), "
+          << (p.shifting_zones.empty() ? std::string("everywhere")
+                                       : "in " + std::to_string(p.shifting_zones.size()) + " zone(s) only");
     log_->line(s.str());
 }
 

@@ -28,6 +28,7 @@ void Wcsph<D>::setup_shifting(const Parameters& par, double dp) {
     shift_law_.h = ph_.h;
     shift_law_.tfs = float(par.shift_tfs);
     shift_law_.max_dist = float(dp * 0.1);   // DualSPHysics' largest shift per step
+    shift_zones_ = ShiftingZones<D>(par.shifting_zones);
 }
 
 // Per particle index: 1 where a boundary particle cancels its fluid neighbours' shift.
@@ -47,9 +48,17 @@ template <int D>
 void Wcsph<D>::shift_displacements(double dt) {
     const std::size_t n = p_.size(), nb = nbound_;
     shift_dr_.resize(n);
+    if (shift_zones_.everywhere()) {
+#pragma omp parallel for schedule(static) if (n > kShiftParallelMin)
+        for (std::size_t i = nb; i < n; ++i)
+            shift_dr_[i] = shift_law_.displacement<D>(shift_[i], p_.vel(i), dt);
+        return;
+    }
+    // Shifting zones: a particle outside all of them, where it stands now, is not shifted.
 #pragma omp parallel for schedule(static) if (n > kShiftParallelMin)
     for (std::size_t i = nb; i < n; ++i)
-        shift_dr_[i] = shift_law_.displacement<D>(shift_[i], p_.vel(i), dt);
+        shift_dr_[i] = shift_zones_.contains(to3(p_.pos(i))) ? shift_law_.displacement<D>(shift_[i], p_.vel(i), dt)
+                                                             : VecN<D, float>::zero();
 }
 
 template void Wcsph<2>::setup_shifting(const Parameters&, double);

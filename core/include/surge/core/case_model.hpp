@@ -79,6 +79,12 @@ struct Constants {
     bool massbound_auto = true;
 };
 
+// execution/special/shifting/shiftingzone: where particle shifting applies (DualSPHysics'
+// JSphShiftingZone). The parallelepiped origin + a ex + b ey + c ez, a, b, c in [0, 1].
+struct ShiftingZone {
+    Vec3 origin{0, 0, 0}, ex{0, 0, 0}, ey{0, 0, 0}, ez{0, 0, 0};
+};
+
 // execution/parameters, with DualSPHysics defaults.
 struct Parameters {
     int step_algorithm = 2;     // 1 Verlet, 2 Symplectic
@@ -94,6 +100,7 @@ struct Parameters {
     int shifting = 0;           // 0 none, 1 ignore boundary, 2 ignore fixed, 3 full (terms/shifting.hpp)
     double shift_coef = -2;     // ShiftCoef: A in dr = A h |v| dt grad C
     double shift_tfs = 0;       // ShiftTFS: free-surface threshold on div r (0: not applied)
+    std::vector<ShiftingZone> shifting_zones;   // none: shifting everywhere
     int riemann_solver = 0;     // RiemannSolver (Surge): 0 off, 1 Zhang, Hu & Adams 2017 (schemes/riemann_scheme.hpp)
     int rigid_algorithm = 1;    // 1 SPH, 2 DEM, 3 with contact (ODE here)
     double ft_pause = 0;

@@ -17,6 +17,7 @@
 #include "surge/solver/sph/physics.hpp"
 #include "surge/solver/simulation.hpp"
 #include "surge/solver/terms/shifting.hpp"
+#include "surge/solver/terms/shifting_zones.hpp"
 
 #include <memory>
 #include <vector>
@@ -103,6 +104,7 @@ private:
     ShiftLaw shift_law_;                            // particle shifting (Shifting > 0)
     std::vector<ShiftRates<D>> shift_;              // its sums, from the last interaction
     std::vector<VecN<D, float>> shift_dr_;          // its displacements for this step
+    ShiftingZones<D> shift_zones_;                  // where it applies (none: everywhere)
     std::vector<std::uint8_t> shift_cancels_;
     std::vector<std::unique_ptr<DampingLaw>> damping_;   // execution/special/damping absorbers
 
