@@ -713,7 +713,9 @@ TEST(GencaseDsphCompat, ScaleKeepsRelativeWeightAndMkLists) {
 // CaseMovingBodies_Def.xml: a dam break with a flap swinging by mvrotsinu (after a 5 ms
 // wait) and a block following CaseMovingBodies_motion.csv (mvrectfile). The run's last part
 // file holds every moving particle where the closed-form pose puts its initial position:
-// flap: a turn by 10 deg sin(2 pi 4 (t - 0.005)) about +y through (0.72, 0, 0.06); block:
+// flap: a turn by 10 deg sin(2 pi 4 (t - 0.005)) about axisp1 -> axisp2 = +y through
+// (0.72, 0, 0.06), clockwise seen along +y as DualSPHysics turns (a right-hand turn about -y,
+// solver/src/waves/motion.cpp); block:
 // the file's (x, z) at t, linear between the rows at 0.01 and 0.05 s. Positions are doubles
 // computed as R r0 + T from the same formula, so they agree to round-off (1e-12 m); the
 // velocities are stored as float (7 digits: 1e-6 m/s on speeds below 0.1 m/s).
@@ -732,8 +734,8 @@ TEST(GencaseDsphCompat, MovingBodiesFollowRotSinuAndRectFile) {
     const auto mk = f.read<std::uint16_t>("/particles/mk");
     const int mk_flap = m.mkboundfirst + 1, mk_block = m.mkboundfirst + 2;
     const double om = 2 * M_PI * 4, amp = 10 * M_PI / 180, tau = t - 0.005;
-    const Eigen::Matrix3d rot = Eigen::AngleAxisd(amp * std::sin(om * tau), Vec3::UnitY()).toRotationMatrix();
-    const Vec3 axis(0.72, 0, 0.06), w = amp * om * std::cos(om * tau) * Vec3::UnitY();
+    const Eigen::Matrix3d rot = Eigen::AngleAxisd(amp * std::sin(om * tau), -Vec3::UnitY()).toRotationMatrix();
+    const Vec3 axis(0.72, 0, 0.06), w = amp * om * std::cos(om * tau) * -Vec3::UnitY();
     const double s = (t - 0.01) / 0.04;
     const Vec3 shift(0.004 + s * 0.006, 0, -0.006 * s), block_vel(0.006 / 0.04, 0, -0.006 / 0.04);
     std::size_t nflap = 0, nblock = 0;

@@ -57,13 +57,16 @@ TEST(Motion, RotationAboutAxis) {
     auto r = seg("mvrot", 0, -1);
     r.ang_velocity = 90;   // deg/s
     r.axis_p1 = Vec3(1, 0, 0);
-    r.axis_p2 = Vec3(1, 1, 0);   // about +y through (1, 0, 0)
+    r.axis_p2 = Vec3(1, 1, 0);   // along +y through (1, 0, 0)
     g.segments = {r};
     ImposedMotion m(g, {11});
     const RigidPose p = m.pose(1.0);   // a quarter turn
     const Vec3 x = p.position(Vec3(2, 0, 0));
-    // Right-hand rotation about +y maps +x to -z.
-    EXPECT_NEAR((x - Vec3(1, 0, -1)).norm(), 0, 1e-12);
+    // As DualSPHysics' MatrixRot(ang, axisp1, axisp2) (JMotionObj): clockwise seen looking
+    // from axisp1 to axisp2, a right-hand turn about -y, which maps +x to +z (a right-hand
+    // one about +y would give -z).
+    EXPECT_NEAR((x - Vec3(1, 0, 1)).norm(), 0, 1e-12);
+    EXPECT_NEAR((p.ang_vel - Vec3(0, -M_PI / 2, 0)).norm(), 0, 1e-12);
     // Velocity of a rigid rotation: ω × (x − p1), |v| = ω R.
     const Vec3 v = p.velocity(x);
     EXPECT_NEAR(v.norm(), M_PI / 2, 1e-12);
@@ -128,8 +131,10 @@ constexpr double kDeg = M_PI / 180;
 
 MotionSegment about_z(const std::string& kind, double duration, int next) {
     auto s = seg(kind, duration, next);
-    s.axis_p1 = Vec3(1, 0, 0);
-    s.axis_p2 = Vec3(1, 0, 2);  // +z through (1, 0, 0)
+    // From above down to (1, 0, 0): DualSPHysics turns clockwise looking from axisp1 to
+    // axisp2 (RotationAboutAxis), a right-hand turn about +z here.
+    s.axis_p1 = Vec3(1, 0, 2);
+    s.axis_p2 = Vec3(1, 0, 0);
     return s;
 }
 

@@ -74,10 +74,17 @@ std::pair<V, V> sampled(const std::vector<double>& times, const std::vector<V>& 
     return {values[k - 1] + (t - times[k - 1]) * slope, slope};
 }
 
+// The axis of a DualSPHysics turn by a positive angle: it turns particles with
+// JMatrix4::MatrixRot(ang, axisp1, axisp2) (JMotionObj, JSphCpu::MoveMatBound), which is
+// clockwise seen looking from axisp1 towards axisp2, so by the right-hand rule the turn is
+// about axisp1 - axisp2 (its own comment: MatrixRotY(a), a right-hand turn about +y, is
+// MatrixRot(a, 0, -y)).
+Vec3 turn_axis(const MotionSegment& seg) { return (seg.axis_p1 - seg.axis_p2).normalized(); }
+
 // Turns the body by s.theta about the axis through p1 along u at rate s.omega:
 // x' = Q (x - p1) + p1, so R' = Q R and T' = Q (T - p1) + p1; v = omega u x (x - p1).
 void rotate(RigidPose& p, const MotionSegment& seg, const Sweep& s) {
-    const Vec3 u = (seg.axis_p2 - seg.axis_p1).normalized();
+    const Vec3 u = turn_axis(seg);
     const Eigen::Matrix3d q = Eigen::AngleAxisd(s.theta, u).toRotationMatrix();
     p.rot = q * p.rot;
     p.trans = q * (p.trans - seg.axis_p1) + seg.axis_p1;
@@ -89,7 +96,7 @@ void rotate(RigidPose& p, const MotionSegment& seg, const Sweep& s) {
 // s.theta about the axis and the body translates with it, keeping its orientation:
 // c' = Q (c - p1) + p1, T' = T + c' - c; every point moves at omega u x (c' - p1).
 void carry_around(Chain& ch, const MotionSegment& seg, const Sweep& s) {
-    const Vec3 u = (seg.axis_p2 - seg.axis_p1).normalized();
+    const Vec3 u = turn_axis(seg);
     Vec3& c = ch.ref_point(seg.ref);
     const Vec3 moved = Eigen::AngleAxisd(s.theta, u) * (c - seg.axis_p1) + seg.axis_p1;
     ch.pose.trans += moved - c;
