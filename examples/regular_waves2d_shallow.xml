@@ -8,8 +8,9 @@
      bound Stokes harmonic (1.75 mm); the two beat over 2 pi / (k(2w) - 2k) = 1.08 m, so the
      second harmonic of a first-order wave grows and shrinks by 0.70 mm along the flume, and
      that of a second-order one (waveorder 2, Madsen's stroke added) stays the bound one.
-     Piston face at x = 0.1 m, end wall at x = 1.9 m, the damping zone from x = 1.1 m
-     (1.0 L) to the wall. 36 gauges every 0.02 m from 0.2 to 0.9 m from the piston face
+     Piston face at x = 0.1 m, end wall at x = 2.5 m, the damping zone from x = 1.2 m to the
+     wall (1.3 m, 1.66 L; over 1.0 L, to a wall at 1.9 m, it reflected 3.1 % of the wave,
+     over 1.66 L 0.2 %). 36 gauges every 0.02 m from 0.2 to 0.9 m from the piston face
      (a0.30 ... a1.00: two thirds of a beat). Solver settings of regular_waves2d_mild.xml.
      tests/validation/test_wavemaker_validation.cpp runs it with both orders. -->
 <case>
@@ -33,7 +34,7 @@
                      and on the piston face x = 0.1 -->
                 <pointref x="-0.001" y="0" z="-0.001" />
                 <pointmin x="-0.02" y="0" z="-0.02" />
-                <pointmax x="1.94" y="0" z="0.25" />
+                <pointmax x="2.54" y="0" z="0.25" />
             </definition>
             <commands>
                 <mainlist>
@@ -44,7 +45,7 @@
                     <drawbox>
                         <boxfill>bottom | left | right</boxfill>
                         <point x="-0.001" y="-1" z="-0.001" />
-                        <size x="1.902" y="2" z="0.201" />
+                        <size x="2.502" y="2" z="0.201" />
                     </drawbox>
                     <!-- piston (mkbound 10): 4 layers, its face at x = 0.1 m -->
                     <setmkbound mk="10" />
@@ -58,7 +59,7 @@
                     <fillbox x="0.8" y="0.0" z="0.05">
                         <modefill>void</modefill>
                         <point x="0.1" y="-1" z="0" />
-                        <size x="1.8" y="2" z="0.1" />
+                        <size x="2.4" y="2" z="0.1" />
                     </fillbox>
                     <shapeout file="" />
                 </mainlist>
@@ -91,8 +92,8 @@
             </wavepaddles>
             <damping>
                 <dampingzone>
-                    <limitmin x="1.1" y="0" z="0" />
-                    <limitmax x="1.9" y="0" z="0" />
+                    <limitmin x="1.2" y="0" z="0" />
+                    <limitmax x="2.5" y="0" z="0" />
                     <overlimit value="1" />
                     <redumax value="10" />
                     <factorxyz x="1" y="1" z="1" />

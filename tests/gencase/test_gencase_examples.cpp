@@ -62,11 +62,11 @@ TEST(GencaseExamples, TankExamplesMatchWaterArea) {
     expect_fluid_near(gen("still_tank2d.xml"), 1.0 * 1.0);
     expect_fluid_near(gen("dambreak2d.xml"), 1.0 * 2.0);
     expect_fluid_near(gen("dambreak2d_small.xml"), 0.25 * 0.5);
-    // The regular-wave flumes: 1.6 m x 0.1 m, 1.8 m x 0.148 m and 1.8 m x 0.1 m of water in
+    // The regular-wave flumes: 1.6 m x 0.1 m, 1.8 m x 0.148 m and 2.4 m x 0.1 m of water in
     // front of the paddle.
     expect_fluid_near(gen("regular_waves2d.xml"), 1.6 * 0.1);
     expect_fluid_near(gen("regular_waves2d_mild.xml"), 1.8 * 0.148);
-    expect_fluid_near(gen("regular_waves2d_shallow.xml"), 1.8 * 0.1);
+    expect_fluid_near(gen("regular_waves2d_shallow.xml"), 2.4 * 0.1);
     expect_fluid_near(gen("flap_waves2d.xml"), 1.8 * 0.148);   // the same flume, with a flap
     // The irregular-wave flume: 2.4 m x 0.148 m.
     expect_fluid_near(gen("irregular_waves2d.xml"), 2.4 * 0.148);
