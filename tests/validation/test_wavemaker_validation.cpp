@@ -360,7 +360,7 @@ void expect_shallow_common(const ShallowWaveFigures& f) {
 }  // namespace
 
 // SURGE_SHALLOW_WAVES_CASE=DIR: a finished run of examples/regular_waves2d_shallow.xml
-// (31 min with 2 threads, 63 min with 1). Second order: a free second harmonic nearer none
+// (1 h 18 min with 1 thread). Second order: a free second harmonic nearer none
 // than the first-order one (below half of it).
 TEST(WavemakerValidation, SecondOrderPistonShallowWaveHasNoFreeHarmonic) {
     test::TempDir d;
