@@ -11,9 +11,11 @@ Eigen::Vector3d VectorSeries::at(double t) const {
     if (time.empty()) return Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
     if (t <= time.front()) return value.front();
     if (t >= time.back()) return value.back();
-    // The first time after t; the one before it is the last time <= t, so of a time given
-    // twice the second entry starts the next interval (a jump).
-    const std::size_t next = std::size_t(std::upper_bound(time.begin(), time.end(), t) - time.begin());
+    // The first row at or after t. At a row's own time its value holds, the first of a time
+    // given twice (DualSPHysics' FindTime); just after it, the interval from the last row of
+    // that time (the jump).
+    const std::size_t next = std::size_t(std::lower_bound(time.begin(), time.end(), t) - time.begin());
+    if (time[next] == t) return value[next];
     const std::size_t prev = next - 1;
     const double f = (t - time[prev]) / (time[next] - time[prev]);
     Eigen::Vector3d v;

@@ -82,7 +82,11 @@ struct CaseXml {
     // options it reads but does otherwise (printed as "note:" lines, kept in the summary).
     std::vector<std::string> notes;
     std::vector<InitialOp> initials;
-    bool shifting_parameter_given = false;   // execution/parameters Shifting (read_shifting notes an override)
+    // execution/parameters Shifting, ShiftCoef, ShiftTFS where given (read_shifting, which
+    // the special <shifting> section overrides, refuses or notes them).
+    const xml::Elem* shifting_parameter = nullptr;
+    const xml::Elem* shiftcoef_parameter = nullptr;
+    const xml::Elem* shifttfs_parameter = nullptr;
     // mvrotadvfile / mvpathfile segments whose file turns the body about x or z, checked
     // against the case's dimension once the definition is read (2-D turns about y only).
     std::vector<const xml::Elem*> off_plane_turns;

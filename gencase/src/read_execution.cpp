@@ -145,9 +145,9 @@ void read_parameters(CaseXml& x, const Elem* e, CaseModel& m) {
             if (integer() != 0)
                 fail(x.ctx, k, "parameter NoPenetration 1 (DualSPHysics' penetration control) is not supported (expected 0)");
         }
-        else if (key == "Shifting") p.shifting = integer(), x.shifting_parameter_given = true;
-        else if (key == "ShiftCoef") p.shift_coef = num();
-        else if (key == "ShiftTFS") p.shift_tfs = num();
+        else if (key == "Shifting") p.shifting = integer(), x.shifting_parameter = k;
+        else if (key == "ShiftCoef") p.shift_coef = num(), x.shiftcoef_parameter = k;
+        else if (key == "ShiftTFS") p.shift_tfs = num(), x.shifttfs_parameter = k;
         else if (key == "RiemannSolver") { p.riemann_solver = integer(); riemann = k; }
         else if (key == "RigidAlgorithm") { p.rigid_algorithm = integer(); rigid = k; }
         else if (key == "FtPause") p.ft_pause = num();

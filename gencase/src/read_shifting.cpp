@@ -10,7 +10,9 @@
 
 #include <Eigen/Geometry>
 
+#include <cctype>
 #include <cmath>
+#include <cstdio>
 
 namespace surge::gencase {
 using namespace xml;
@@ -22,7 +24,8 @@ namespace {
 // point2 - point1 by the right-hand rule (its MatrixRotY(a) is MatrixRot(a, 0, -y)).
 void rotate_zone(CaseXml& x, const Elem* r, ShiftingZone& z) {
     const double angle = req_double(x.ctx, r, "angle");
-    const std::string units = attr_str(r, "anglesunits");
+    std::string units = attr_str(r, "anglesunits");
+    for (char& c : units) c = char(std::tolower(static_cast<unsigned char>(c)));   // as DualSPHysics
     if (units != "degrees" && units != "radians")
         fail(x.ctx, r, "anglesunits=\"" + shown(units, 20) + "\" (expected degrees or radians, as DualSPHysics asks)");
     at_most_once(x.ctx, r, {"point1", "point2"});
@@ -74,9 +77,15 @@ void read_shifting(CaseXml& x, const Elem* e, CaseModel& m) {
         fail(x.ctx, mode, "mode value=\"" + shown(attr_str(mode, "value"), 20) +
                               "\" (expected 0 none, 1 ignore boundary, 2 ignore fixed or 3 full)");
     Parameters& p = m.parameters;
-    if (x.shifting_parameter_given && (p.shifting != v))
-        x.notes.push_back("special <shifting> (line " + std::to_string(e->GetLineNum()) + "): mode " + std::to_string(v) +
-                          " replaces the parameter Shifting " + std::to_string(p.shifting));
+    const std::string here = "special <shifting> (line " + std::to_string(e->GetLineNum()) + "): ";
+    // As DualSPHysics 5.4 ("Shifting is defined several times"): a shifting switched on by the
+    // parameter and by the section is refused; a parameter Shifting 0 gives way, with a note.
+    if (x.shifting_parameter && p.shifting != 0)
+        fail(x.ctx, e, "shifting is defined twice, by the parameter Shifting " + std::to_string(p.shifting) + " (line " +
+                           std::to_string(x.shifting_parameter->GetLineNum()) +
+                           ") and by this section (expected one of them, as DualSPHysics asks)");
+    if (x.shifting_parameter && p.shifting != v)
+        x.notes.push_back(here + "mode " + std::to_string(v) + " replaces the parameter Shifting " + std::to_string(p.shifting));
     p.shifting = v;
     if (v == 0) return;   // DualSPHysics reads no further
     at_most_once(x.ctx, e, {"mode", "coefficient", "fsthreshold"});
@@ -94,6 +103,15 @@ void read_shifting(CaseXml& x, const Elem* e, CaseModel& m) {
     });
     if (!child(e, "coefficient")) p.shift_coef = -2;   // the section's defaults, not the parameters'
     if (!child(e, "fsthreshold")) p.shift_tfs = 0;
+    auto replaced = [&](const Elem* param, const char* key, const char* own, double value) {
+        char v[32];
+        std::snprintf(v, sizeof v, "%g", value);
+        if (param)
+            x.notes.push_back(here + own + " " + v + " replaces the parameter " + key + " (line " +
+                              std::to_string(param->GetLineNum()) + ")");
+    };
+    replaced(x.shiftcoef_parameter, "ShiftCoef", "coefficient", p.shift_coef);
+    replaced(x.shifttfs_parameter, "ShiftTFS", "fsthreshold", p.shift_tfs);
 }
 
 }  // namespace surge::gencase

@@ -36,8 +36,8 @@ TEST(VectorSeries, InterpolatesLinearlyAndHoldsOutsideTheList) {
 TEST(VectorSeries, ATimeGivenTwiceIsAJump) {
     const VectorSeries s = template_linearvel();
     EXPECT_NEAR(s.at(0.1 - 1e-9).x(), 1.0, 1e-7);
-    EXPECT_EQ(s.at(0.1).x(), 2.0);   // at and after the repeated time: the second value
-    EXPECT_NEAR(s.at(0.1 + 1e-9).x(), 2.0, 1e-7);
+    EXPECT_EQ(s.at(0.1).x(), 1.0);   // at the repeated time the first value (DualSPHysics' FindTime),
+    EXPECT_NEAR(s.at(0.1 + 1e-9).x(), 2.0, 1e-7);   // just after it the second
 }
 
 TEST(VectorSeries, NoneStartsWhereGivenAndTheLastValueHoldsUpToIt) {

@@ -451,13 +451,19 @@ TEST(GencaseDsphCompat, ShiftingSectionAndItsZones) {
         EXPECT_EQ(m0.parameters.shifting, 0);
         EXPECT_TRUE(m0.parameters.shifting_zones.empty());
     }
-    {   // without coefficient and fsthreshold: the section's defaults, -2 and 0.
+    {   // without coefficient and fsthreshold: the section's defaults, -2 and 0, with a note
+        // for the parameter they replace.
         surge::test::TempDir d;
+        surge::gencase::GenStats st1;
         const auto m1 = gen_text(d, variant(f, {{"<fsthreshold value=\"1.5\" comment=\"Threshold to detect free surface (2-D: 1.5)\" />", ""},
                                                 {"<parameter key=\"Shifting\" value=\"0\" />",
-                                                 "<parameter key=\"ShiftTFS\" value=\"1.2\" />"}}));
+                                                 "<parameter key=\"ShiftTFS\" value=\"1.2\" />"}}), &st1);
         EXPECT_EQ(m1.parameters.shift_tfs, 0.0);
+        EXPECT_TRUE(has_note(st1, "special <shifting> (line 54): fsthreshold 0 replaces the parameter ShiftTFS (line "));
     }
+    // Shifting switched on twice, by the parameter and by the section: refused, as DualSPHysics does.
+    EXPECT_NE(error_of(variant(f, {{"<parameter key=\"Shifting\" value=\"0\" />", "<parameter key=\"Shifting\" value=\"2\" />"}}))
+                  .find(":54: <shifting>: shifting is defined twice, by the parameter Shifting 2 (line "), std::string::npos);
     EXPECT_NE(error_of(variant(f, {{"<mode value=\"3\"", "<mode value=\"4\""}}))
                   .find(":55: <mode>: mode value=\"4\" (expected 0 none, 1 ignore boundary, 2 ignore fixed or 3 full)"),
               std::string::npos);

@@ -410,6 +410,32 @@ TEST(RunLoop, RestartRefusesAForeignCheckpointOrANewTout) {
     EXPECT_TRUE(fs::exists(r.out() / "part_0002.h5")) << "a refused restart changes nothing";
 }
 
+// A checkpoint written before a configuration field existed (here: the shifting zones and
+// the floating bodies' time lists, added 2026-12-18) holds that field's default: the
+// restart takes it as the same case. Another setting still differs and is refused.
+TEST(RunLoop, RestartAcceptsACheckpointWrittenWithoutTheNewerFields) {
+    FakeRun r;
+    ASSERT_EQ(r.run({}, false, 0.05).status, RunStatus::Finished);
+    const fs::path ckpt = r.out() / "checkpoint.h5";
+    {
+        auto f = h5::File::open_update(ckpt.string());
+        nlohmann::json cfg = nlohmann::json::parse(f.attr_string("/runloop", "case_config"));
+        ASSERT_TRUE(cfg.at("parameters").contains("shifting_zones"));
+        cfg["parameters"].erase("shifting_zones");   // as an older Surge wrote it
+        f.set_attr("/runloop", "case_config", cfg.dump());
+        f.save();
+    }
+    RunOptions o;
+    o.casedir = r.casedir();
+    o.restart = true;
+    o.console = &r.console;
+    o.make_simulation = [](const CaseModel& m) {
+        return std::make_unique<test::FakeSimulation>(m, FakeScript{});
+    };
+    o.tmax = 0.08;
+    EXPECT_EQ(run_case(o).status, RunStatus::Finished);
+}
+
 // Issue 17, item 3. floating.csv prints times with 10 digits and the gauge files with 9:
 // about half the checkpoint times print rounded up, and a restart that cut the files back
 // by printed time dropped the row written at the checkpoint itself (11 rows instead of

@@ -54,6 +54,11 @@ TEST(ShiftingZones, ATurnedZoneHoldsWhatItsEdgesSpan) {
     const ShiftingZones<2> d2({z});
     EXPECT_TRUE(d2.contains(Vec3(r, 9, 0)));
     EXPECT_FALSE(d2.contains(Vec3(0.2, 0, 0.5)));
+    // 2-D: edges with a y component still span the zone in x-z.
+    ShiftingZone tilted = z;
+    tilted.ex.y() = 0.3, tilted.ez.y() = -0.2;
+    EXPECT_TRUE(ShiftingZones<2>({tilted}).contains(Vec3(r, 0, 0)));
+    EXPECT_TRUE(ShiftingZones<2>({tilted}).contains(Vec3(1.3, 0, 0)));
     // Two zones: either holds.
     const ShiftingZones<3> two({z, box(Vec3(5, 0, 0), Vec3(1, 1, 1))});
     EXPECT_TRUE(two.contains(Vec3(5.5, 0.5, 0.5)));

@@ -6,8 +6,10 @@
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
+#include <utility>
 
 namespace surge::solver {
 
@@ -110,6 +112,13 @@ FloatingSystem::FloatingSystem(const CaseModel& model) {
     }
     for (const FloatingBody& b : model.floatings) {
         if (!(b.mass > 0)) throw RunError(body_name(b) + ": mass must be positive");
+        for (const auto& [name, list] : {std::pair<const char*, const VectorSeries*>{"linearvel", &b.linearvel},
+                                         {"angularvel", &b.angularvel}, {"linearforce", &b.linearforce},
+                                         {"angularforce", &b.angularforce}})
+            if (list->time.size() != list->value.size() || !std::is_sorted(list->time.begin(), list->time.end()))
+                throw RunError(body_name(b) + " " + name + ": " + std::to_string(list->time.size()) + " times for " +
+                               std::to_string(list->value.size()) +
+                               " values, or times that go back (regenerate the case with this gencase)");
         const RigidBodySpec spec = body_spec_of(model, b);
         const int index = world_->add_body(spec);
         Body body;

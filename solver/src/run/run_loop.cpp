@@ -217,11 +217,25 @@ void Session::start_fresh() {
     loop_.next_out_index = 0;
 }
 
+namespace {
+// A configuration as this version writes it: a checkpoint of an older Surge stores it
+// without the fields added since, whose defaults it then meant. Unreadable: as stored.
+std::string as_written_now(const std::string& config) {
+    try {
+        CaseModel m;
+        config_from_json(nlohmann::json::parse(config), m);
+        return config_to_json(m).dump();
+    } catch (const std::exception&) {
+        return config;
+    }
+}
+}  // namespace
+
 void Session::start_from_checkpoint() {
     const fs::path ckpt = out_ / kCheckpointFileName;
     const std::string config = loop_.case_config;
     loop_ = read_checkpoint(ckpt, *sim_);   // refuses non-finite state before load_state
-    if (loop_.case_config != config)
+    if (loop_.case_config != config && as_written_now(loop_.case_config) != config)
         throw RunError(ckpt.string() + ": written for a different case.h5 (the case was "
                                        "regenerated?); run without --restart to start fresh");
     if (opt_.tout && *opt_.tout != loop_.tout)

@@ -3,7 +3,7 @@
 // DualSPHysics 5.4 reads such lists (its JLinearValue):
 //  - linear interpolation between the two given times around t;
 //  - before the first time the first value, after the last time the last one;
-//  - a time given twice is a jump: just after it, the second value holds;
+//  - a time given twice is a jump: at that time the first value, just after it the second;
 //  - a component may be "none" (stored as NaN): where the earlier of the two values is
 //    none the result is none; where only the later one is, the earlier value holds.
 // No values at all: none in every component.

@@ -4,8 +4,11 @@
 //
 // A zone is the parallelepiped origin + a ex + b ey + c ez with a, b, c in [0, 1]. As in
 // DualSPHysics, a zone whose edges lie along the axes is tested by its min-max box (bounds
-// included); another by its coordinates (a, b, c), solved once per zone. In 2-D only x and
-// z count: ex and ez span the zone in the x-z plane, whatever ey and the particle's y.
+// included); another by its coordinates (a, b, c), solved once per zone. Two readings of
+// Surge's own, more lenient than DualSPHysics': in 2-D only x and z count (ex and ez span
+// the zone in the x-z plane, whatever ey and the particle's y; DualSPHysics also tests y),
+// and a negative size spans the box on the other side of its corner (DualSPHysics' box is
+// then empty).
 #pragma once
 
 #include "surge/core/case_model.hpp"
@@ -52,7 +55,10 @@ public:
                 Vec3 d = p - z.origin;
                 if (D == 2) d.y() = 0;
                 const Vec3 abc = z.to_coords * d;
-                if (abc.minCoeff() >= 0 && abc.maxCoeff() <= 1) return true;
+                bool in = true;
+                for (int c = 0; c < 3; ++c)
+                    if (!(D == 2 && c == 1)) in = in && abc[c] >= 0 && abc[c] <= 1;
+                if (in) return true;
             }
         }
         return false;
