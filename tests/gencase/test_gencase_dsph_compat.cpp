@@ -259,6 +259,7 @@ TEST(GencaseDsphCompat, FloatingListsRelativeWeightAndProperties) {
 TEST(GencaseDsphCompat, FloatingBodiesOfAListRunWithTheirMasses) {
     surge::test::TempDir d;
     const fs::path out = gencase_and_run(d, case_file("CaseFloatingBoxes_Def.xml"), "0.002", "0.001");
+    EXPECT_EQ(surge::test::read_file(out / "out/run.log").find("motions about an axis"), std::string::npos);   // none here
     // floating.csv: time, mk, mkbound, mass, ... one row per body and output.
     const std::string csv = surge::test::read_file(out / "out/floating.csv");
     for (const char* row : {"\n0,62,51,7.2,", "\n0,63,52,7.2,", "\n0,64,53,7.2,", "\n0,65,54,17.28,"})
@@ -729,6 +730,9 @@ TEST(GencaseDsphCompat, MovingBodiesFollowRotSinuAndRectFile) {
     surge::test::TempDir d;
     const fs::path out = gencase_and_run(d, case_file("CaseMovingBodies_Def.xml"), "0.03", "0.01");
     const surge::CaseModel m = surge::read_case_file((out / "case.h5").string());
+    // The run log says how the flap turns (its sense changed on 2026-12-18).
+    EXPECT_NE(surge::test::read_file(out / "out/run.log").find("note: motions about an axis turn clockwise seen from axisp1"),
+              std::string::npos);
     ASSERT_EQ(m.motions.size(), 2u);
     EXPECT_EQ(m.motions[1].segments.back().sample_time.size(), 3u);  // the rows are in the case
     const auto f = surge::h5::File::open_read((out / "out/part_0003.h5").string());

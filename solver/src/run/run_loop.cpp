@@ -303,6 +303,16 @@ void Session::log_settings() {
           << ": the low-dissipation Riemann momentum dissipation (Zhang, Hu & Adams 2017) in place of "
              "the artificial viscosity"
           << (p.riemann_solver == 2 ? ", and their density dissipation in place of DensityDT" : "");
+    // Rotations about an axis changed sense on 2026-12-18 (docs/decisions.md): say so where
+    // a case has one, since a case.h5 written before then runs turning the other way now.
+    bool turns = false;
+    for (const MotionGroup& g : model_.motions)
+        for (const MotionSegment& seg : g.segments)
+            turns = turns || ((seg.kind.rfind("mvrot", 0) == 0 && seg.kind != "mvrotadvfile") ||
+                              seg.kind.rfind("mvcir", 0) == 0);   // Euler-angle files are not affected
+    if (turns)
+        s << "\n  note: motions about an axis turn clockwise seen from axisp1 towards axisp2, as in "
+             "DualSPHysics (before 2026-12-18 Surge turned them the other way; docs/gencase.md)";
     if (p.shifting != 0)
         s << "\n  Shifting " << p.shifting << " (ShiftCoef " << p.shift_coef << ", ShiftTFS " << p.shift_tfs << "), "
           << (p.shifting_zones.empty() ? std::string("everywhere")
