@@ -195,13 +195,18 @@ std::vector<Rule> motion_rules() {
 // z are lengths and their v velocities.
 // execution/special/initialize: <fluidvelocity> is initials' <velocity> under another name;
 // the normals options' points and radii are lengths, their normals directions.
+// <onlypos><posmin/><posmax/></onlypos>: the selection box of initials and initialize.
+Rule onlypos_rule() {
+    return {"onlypos", {{"active", Dim::Text}}, {vec("posmin", Dim::Length), vec("posmax", Dim::Length)}};
+}
+
 std::vector<Rule> initials_rules();
 std::vector<Rule> initialize_rules() {
     std::vector<Rule> out;
     for (Rule r : initials_rules())
         if (r.name == "velocity") r.name = "fluidvelocity", out.push_back(r);
     const std::vector<Attr> select = {{"mkbound", Dim::Text}, {"active", Dim::Text}};
-    const Rule onlypos{"onlypos", {{"active", Dim::Text}}, {vec("posmin", Dim::Length), vec("posmax", Dim::Length)}};
+    const Rule onlypos = onlypos_rule();
     const Rule normal = {"normal", {{"x", Dim::None}, {"y", Dim::None}, {"z", Dim::None}, {"auto", Dim::Text}}, {}};
     const Rule point = {"point", {{"x", Dim::Length}, {"y", Dim::Length}, {"z", Dim::Length}, {"auto", Dim::Text}}, {}};
     out.push_back({"boundnormal_set", select, {normal, onlypos}});
@@ -216,7 +221,7 @@ std::vector<Rule> initialize_rules() {
 }
 
 std::vector<Rule> initials_rules() {
-    const Rule onlypos{"onlypos", {{"active", Dim::Text}}, {vec("posmin", Dim::Length), vec("posmax", Dim::Length)}};
+    const Rule onlypos = onlypos_rule();
     const std::vector<Attr> select = {{"mkfluid", Dim::Text}, {"mkbound", Dim::Text}, {"active", Dim::Text}};
     auto with = [&](std::vector<Attr> more) {
         more.insert(more.end(), select.begin(), select.end());

@@ -379,9 +379,9 @@ TEST(RunLoop, RestartRemakesPartFilesWrittenAfterTheCheckpoint) {
     EXPECT_NE(log.find("removed part_0003"), std::string::npos) << log;
 }
 
-TEST(RunLoop, RestartRefusesAForeignCheckpointOrANewTout) {
-    FakeRun r;
-    ASSERT_EQ(r.run({}, false, 0.05).status, RunStatus::Finished);
+namespace {
+// `surge run --restart` on the fake run's case folder, with a fresh fake simulation.
+RunOptions restart_options(FakeRun& r) {
     RunOptions o;
     o.casedir = r.casedir();
     o.restart = true;
@@ -389,6 +389,14 @@ TEST(RunLoop, RestartRefusesAForeignCheckpointOrANewTout) {
     o.make_simulation = [](const CaseModel& m) {
         return std::make_unique<test::FakeSimulation>(m, FakeScript{});
     };
+    return o;
+}
+}  // namespace
+
+TEST(RunLoop, RestartRefusesAForeignCheckpointOrANewTout) {
+    FakeRun r;
+    ASSERT_EQ(r.run({}, false, 0.05).status, RunStatus::Finished);
+    RunOptions o = restart_options(r);
     o.tout = 0.03;
     try {
         run_case(o);
@@ -425,13 +433,7 @@ TEST(RunLoop, RestartAcceptsACheckpointWrittenWithoutTheNewerFields) {
         f.set_attr("/runloop", "case_config", cfg.dump());
         f.save();
     }
-    RunOptions o;
-    o.casedir = r.casedir();
-    o.restart = true;
-    o.console = &r.console;
-    o.make_simulation = [](const CaseModel& m) {
-        return std::make_unique<test::FakeSimulation>(m, FakeScript{});
-    };
+    RunOptions o = restart_options(r);
     o.tmax = 0.08;
     EXPECT_EQ(run_case(o).status, RunStatus::Finished);
 }

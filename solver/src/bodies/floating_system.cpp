@@ -181,15 +181,9 @@ void FloatingSystem::advance(double t, double h, const std::vector<Vec3>& force,
         world_->set_state(int(i), s);
     }
     if (t < ft_pause_) return;
-    bool external = false;
-    for (const Body& b : bodies_) external = external || !b.linearforce.empty() || !b.angularforce.empty();
-    if (external) {
-        std::vector<Vec3> f = force_, tq = torque_;
-        add_external(t, f, tq);
-        world_->step(h, f, tq);
-    } else {
-        world_->step(h, force_, torque_);
-    }
+    std::vector<Vec3> f = force_, tq = torque_;   // force_, torque_ stay the fluid's (floating.csv)
+    add_external(t, f, tq);
+    world_->step(h, f, tq);
     impose_velocities(t, h);
     if (!planar_) return;
     // 2-D: the motors hold y, w_x, w_z to within ODE's constraint compliance (~1e-9);

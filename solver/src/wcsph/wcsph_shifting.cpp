@@ -48,12 +48,6 @@ template <int D>
 void Wcsph<D>::shift_displacements(double dt) {
     const std::size_t n = p_.size(), nb = nbound_;
     shift_dr_.resize(n);
-    if (shift_zones_.everywhere()) {
-#pragma omp parallel for schedule(static) if (n > kShiftParallelMin)
-        for (std::size_t i = nb; i < n; ++i)
-            shift_dr_[i] = shift_law_.displacement<D>(shift_[i], p_.vel(i), dt);
-        return;
-    }
     // Shifting zones: a particle outside all of them, where it stands now, is not shifted.
 #pragma omp parallel for schedule(static) if (n > kShiftParallelMin)
     for (std::size_t i = nb; i < n; ++i)
