@@ -23,7 +23,8 @@ constexpr long kCapMaxColumns = 40;
 constexpr double kMinCrestHeightDp = 2;   // crest at least this many dp above the still water
 constexpr double kCrestRadiusDp = 2;   // crest particles: within this of the top particle
 constexpr double kOverhangGapDp = 3;   // consecutive particle centres further apart: dry gap
-constexpr int kCelerityHalfWindow = 2;
+constexpr int kCelerityHalfWindow = 5;   // 11 outputs (breaking.hpp, step 4)
+constexpr int kCelerityMinPoints = 8;     // of them with a crest
 
 double px(const Part& p, std::size_t i) { return p.pos[3 * i]; }
 double pz(const Part& p, std::size_t i) { return p.pos[3 * i + 2]; }
@@ -216,26 +217,30 @@ double bed_elevation(const Part& p, double x, double dp) {
 
 std::vector<std::optional<double>> crest_celerity(const std::vector<double>& t,
                                                   const std::vector<std::optional<double>>& x,
-                                                  int half_window) {
+                                                  int half_window, int min_points) {
     const long n = static_cast<long>(t.size());
+    const long m = half_window;
+    const long need = std::min<long>(std::max(min_points, 2), 2 * m + 1);
     std::vector<std::optional<double>> c(t.size());
-    for (long k = half_window; k + half_window < n; ++k) {
+    for (long k = m; k + m < n; ++k) {
         double tm = 0, xm = 0;
-        bool all = true;
-        for (long j = k - half_window; j <= k + half_window; ++j) {
-            if (!x[j]) {
-                all = false;
-                break;
-            }
+        long count = 0, before = 0, after = 0;
+        for (long j = k - m; j <= k + m; ++j) {
+            if (!x[j]) continue;
             tm += t[j];
             xm += *x[j];
+            ++count;
+            before += j < k;
+            after += j > k;
         }
-        if (!all) continue;
-        const double m = 2.0 * half_window + 1;
-        tm /= m;
-        xm /= m;
+        // Enough crests, on both sides of t_k: a slope from one side only would be a
+        // derivative somewhere else.
+        if (count < need || before == 0 || after == 0) continue;
+        tm /= static_cast<double>(count);
+        xm /= static_cast<double>(count);
         double stx = 0, stt = 0;
-        for (long j = k - half_window; j <= k + half_window; ++j) {
+        for (long j = k - m; j <= k + m; ++j) {
+            if (!x[j]) continue;
             stx += (t[j] - tm) * (*x[j] - xm);
             stt += (t[j] - tm) * (t[j] - tm);
         }
@@ -324,7 +329,7 @@ void locate_breaking(BreakingResult& r, const std::string& where) {
         x.push_back(s.x);
         u.push_back(s.u);
     }
-    r.celerity = crest_celerity(t, x, kCelerityHalfWindow);
+    r.celerity = crest_celerity(t, x, kCelerityHalfWindow, kCelerityMinPoints);
     const auto cross = kinematic_crossing(u, r.celerity);
     if (!cross) {
         double ratio = -std::numeric_limits<double>::infinity();

@@ -146,6 +146,40 @@ TEST(PostBreakingCelerity, ExactForQuadraticMotionAndBoundedForBinnedCrests) {
         EXPECT_NEAR(*cb[k], 0.8 - 1.2 * t[k], 0.3 * kDp / kDt + 1e-3) << k;
 }
 
+// Outputs without a crest: the slope is taken over those present when enough are, on both
+// sides. For a quadratic x = a + b t + q t^2 the least-squares slope is b + q (2 t_mean +
+// mu3 / var) over the points present: exact at t_k when they lie symmetrically about it,
+// otherwise the derivative at a time shifted by the set's lopsidedness.
+TEST(PostBreakingCelerity, GapsAreBridgedWhenEnoughCrestsRemainOnBothSides) {
+    std::vector<double> t;
+    std::vector<std::optional<double>> x;
+    for (int k = 0; k < 30; ++k) {
+        t.push_back(k * kDt);
+        x.push_back(0.3 + 0.8 * t.back() - 0.6 * t.back() * t.back());
+    }
+    for (int k : {10, 12, 14}) x[k].reset();            // 3 gaps near output 12
+    for (int k = 20; k <= 24; ++k) x[k].reset();        // 5 in a row
+    const auto c = crest_celerity(t, x, 5, 8);
+    // k = 12: 8 of 11 present, symmetric about t_12 (gaps at -2, 0, +2): exact.
+    ASSERT_TRUE(c[12]);
+    EXPECT_NEAR(*c[12], 0.8 - 1.2 * t[12], 1e-9);
+    // k = 11 (8 present) and k = 5 (10 present, the gap at 10): lopsided sets. The slope is
+    // still the derivative at a time within dt/2 of t_k, so within 1.2 dt / 2 = 0.006 m/s
+    // (it is 0.0006 and 0.006 m/s off here; x_c noise of 5 mm costs 0.05 m/s).
+    ASSERT_TRUE(c[11]);
+    EXPECT_NEAR(*c[11], 0.8 - 1.2 * t[11], 1.2 * kDt / 2 + 1e-9);
+    ASSERT_TRUE(c[5]);
+    EXPECT_NEAR(*c[5], 0.8 - 1.2 * t[5], 1.2 * kDt / 2 + 1e-9);
+    // k = 22: only 6 of 11 present; k = 25: 20-24 missing, 6 present; k = 4: no full
+    // window. None of them has a celerity.
+    EXPECT_FALSE(c[22]);
+    EXPECT_FALSE(c[25]);
+    EXPECT_FALSE(c[4]);
+    // Enough points but none after t_k: none (k = 19, 5 asked: 15-19 present, 14 and 20-24
+    // missing).
+    EXPECT_FALSE(crest_celerity(t, x, 5, 5)[19]);
+}
+
 TEST(PostBreakingCriterion, FirstCrossingInterpolatedLinearly) {
     using O = std::optional<double>;
     // u - c: -0.9, -0.5, -0.1, +0.3 -> crossing a quarter of the way from output 2 to 3.

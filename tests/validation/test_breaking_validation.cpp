@@ -13,8 +13,11 @@
 // particle-steps, 11 min at one thread on the shared machine, 2026-12-13). Set
 // SURGE_BREAKING_CASE=DIR to analyse an existing run of that example (`surge gencase
 // examples/flume2d_coarse_noboulder.xml DIR && surge run DIR --tmax 3.5 --no-vtk`).
-// Measured (one thread, 2026-12-13): X_b = 2.105 m, t_b = 2.255 s, H_b = 0.0178 m,
-// h_b = 0.005 m; no overhang resolved near t_b (first at x = 2.40 m, t = 3.15 s, in the swash).
+// Measured (one thread, 2026-12-13, with the 5-output celerity of then): X_b = 2.105 m,
+// t_b = 2.255 s, H_b = 0.0178 m, h_b = 0.005 m; no overhang resolved near t_b. With the
+// 11-output celerity (2026-12-18, the breaking case of examples/study/founding2d_dp2.5.xml,
+// the same flume run to 3 s): X_b = 2.1215 m, t_b = 2.270 s, H_b = 0.0184 m, h_b = 0.0025 m,
+// first overhang at x = 2.139 m, t = 2.28 s.
 #include "solitary_wave_check.hpp"
 
 #include <gtest/gtest.h>
@@ -49,15 +52,17 @@ TEST(BreakingValidation, SolitaryWaveBreaksOnTheSlopeBeforeTheShoreline) {
     EXPECT_NEAR(j["still_water_level"].get<double>(), 0.05, 0.0025 / 2);
 }
 
-// Issue 7, acceptance 2, second half: the same flume scaled up 20 times by `surge scale`
-// (dp 0.05 m, the same relative resolution) breaks at X_b'/20 within 5 % of the small
-// flume's X_b. Froude similarity makes the discrete problem itself similar (lengths x S,
+// Issue 7, acceptance 2, second half, and issue 18: the same flume scaled up 20 times by
+// `surge scale` (dp 0.05 m, the same relative resolution) breaks at X_b'/20 within 2 % of
+// the small flume's X_b (issue 7 asked 5 %, the founding study 2 %). Froude similarity makes the discrete problem itself similar (lengths x S,
 // times x sqrt S, the artificial viscosity alpha h c0 / 8 x S^1.5 as Froude asks), so only
 // the detection's sampling (TimeOut x sqrt S: the same outputs) and round-off separate the
 // two. SURGE_BREAKING_CASE and SURGE_BREAKING_CASE_S20 analyse existing runs (the large one:
 // `surge scale examples/flume2d_coarse_noboulder.xml 20 -o big.xml && surge gencase big.xml
 // DIR && surge run DIR --tmax 15.652475842 --no-vtk`). Measured 2026-12-13: X_b = 2.1050 m,
-// X_b'/20 = 2.1114 m (+0.30 %), t_b = 2.2548 s, t_b'/sqrt 20 = 2.2717 s.
+// X_b'/20 = 2.1114 m (+0.30 %), t_b = 2.2548 s, t_b'/sqrt 20 = 2.2717 s. On 2026-12-18, with
+// the solver of then, the 5-output celerity gave 2.0822 and 2.0002 m (-3.9 %); the
+// 11-output one gives 2.1215 and 2.1151 m (-0.30 %), t_b 2.270 and 2.260 s.
 TEST(BreakingValidation, TwentyTimesLargerFlumeBreaksAtTwentyTimesTheDistance) {
     const double S = 20;
     test::TempDir dir;
@@ -90,5 +95,5 @@ TEST(BreakingValidation, TwentyTimesLargerFlumeBreaksAtTwentyTimesTheDistance) {
     const double xb = xb_of(small, "scale 1"), xb20 = xb_of(big, "scale 20");
     RecordProperty("xb_m", std::to_string(xb));
     RecordProperty("xb20_over_20_m", std::to_string(xb20 / S));
-    EXPECT_NEAR(xb20 / S, xb, 0.05 * xb);
+    EXPECT_NEAR(xb20 / S, xb, 0.02 * xb);
 }

@@ -36,14 +36,22 @@
 //     deeper, slower water, a single particle would carry its own SPH noise alone.
 // Over the outputs:
 //  4. Celerity (crest_celerity): c(t_k) = dx_c/dt as the least-squares slope of x_c over
-//     the 2m+1 = 5 outputs t_{k-2}..t_{k+2} (the first-derivative Savitzky-Golay filter,
-//     with the actual output times). It is exact for a quadratic x_c(t) (constant crest
-//     deceleration), and its noise is sigma_x / sqrt(sum (t_j - t_k)^2) = sigma_x /
-//     (sqrt(10) dt): at TimeOut 0.01 s and sigma_x ~ 0.6 mm, 0.02 m/s, 2-3 % of c. A
-//     plain central difference over one output would be sigma_x / (sqrt(2) dt), 5 % (and
-//     with an unrefined crest, x_c jumps of a bin dp give 15 %). The window (0.04 s) is
-//     short against the time over which c changes on the slope (the crest crosses the
-//     0.5 m of the 1:10 beach in ~0.7 s).
+//     the 2m+1 = 11 outputs t_{k-5}..t_{k+5} (the first-derivative Savitzky-Golay filter,
+//     with the actual output times), from those of them that have a crest, when at least 8
+//     do and at least one on each side of t_k. It is exact for a quadratic x_c(t) (constant
+//     crest deceleration) sampled evenly, and its noise is sigma_x / sqrt(sum (t_j - t_k)^2)
+//     = sigma_x / (sqrt(110) dt). On the flat bed the refined crest wanders by sigma_x ~ 0.5
+//     mm, but on the slope, as the front steepens and the cap becomes lopsided, by ~5.5 mm
+//     (2.2 dp) at dp 2.5 mm, and 8-12 % of the outputs there have no crest at all (residuals
+//     of a cubic fit over 1.9-2.3 s in the founding flume, scales 1 and 20, 2026-12-18). At
+//     TimeOut 0.01 s that is 0.052 m/s, 6.5 % of c. The 5-output window used before (noise
+//     sigma_x / (sqrt(10) dt), 0.17 m/s or 21 % of c, and no celerity within 2 outputs of a
+//     missing crest) let noise reach u_c early: the crossing fired at X_b = 2.082 m at
+//     scale 1 and 2.000 m (X_b'/20) at scale 20, 3.9 % apart; with 11 outputs 2.1215 and
+//     2.1151 m, 0.30 % apart. 9 and 13 outputs give X_b within 0.2 % of those; 7 fire as
+//     early as 5, and 17 fire late at scale 1 (2.228 m, in the swash). The window (0.1 s)
+//     is still short against the time over which c changes on the slope (the crest crosses
+//     the 0.5 m of the 1:10 beach in ~0.7 s).
 //  5. Kinematic breaking criterion (kinematic_crossing): incipient breaking is the first
 //     time the horizontal particle velocity at the crest reaches the crest's celerity,
 //     u_c >= c (Wei, Kirby, Grilli & Subramanya 1995, J. Fluid Mech. 294; Grilli, Svendsen
@@ -113,10 +121,12 @@ double still_water_level(const Profile& p, double x_min, double x_max);
 // Highest fixed-boundary particle within dp of x, plus dp/2; NaN when there is none.
 double bed_elevation(const Part& p, double x, double dp);
 
-// Least-squares slope of x over t_{k-m}..t_{k+m} where all are present; empty elsewhere.
+// Least-squares slope of x over the samples present among t_{k-m}..t_{k+m}, where at least
+// min_points of them are (and one on each side of t_k); empty elsewhere. The default asks
+// for all 2m+1.
 std::vector<std::optional<double>> crest_celerity(const std::vector<double>& t,
                                                   const std::vector<std::optional<double>>& x,
-                                                  int half_window = 2);
+                                                  int half_window = 2, int min_points = 1 << 30);
 
 // First k with u_k >= c_k (both present, c_k > 0: a crest that stands or moves back has
 // jumped to another feature, not slowed down), interpolated linearly from k-1 when k-1 has both
