@@ -67,6 +67,15 @@ fs::path case_dir(const fs::path& outdir, const CaseSpec& c) { return outdir / c
 fs::path base_xml(const fs::path& outdir, const CaseSpec& c) { return outdir / scale_folder(c.scale) / "base.xml"; }
 fs::path breaking_dir(const fs::path& outdir, const CaseSpec& c) { return outdir / scale_folder(c.scale) / "breaking"; }
 
+// The case a width twin copies (plan.hpp).
+CaseSpec original_of(const Study& s, const CaseSpec& c) {
+    CaseSpec o = c;
+    o.boulder_index = s.boulders[c.boulder_index].width_twin_of;
+    o.id = c.twin_of;
+    o.twin_of.clear();
+    return o;
+}
+
 CaseSpec breaking_of(const CaseSpec& c) {
     CaseSpec b = c;
     b.kind = CaseSpec::Kind::Breaking;
@@ -133,8 +142,10 @@ double breaking_xb(const fs::path& dir) {
     return xb;
 }
 
-// The one body of floating_summary.csv (surge post floating): dx and mode.
-void floating_row(const fs::path& p, double& dx, std::string& mode) {
+}  // namespace
+
+// The one body of floating_summary.csv (surge post floating).
+FloatingRow read_floating_row(const fs::path& p) {
     std::ifstream in(p);
     if (!in) throw RunError(p.string() + ": cannot read");
     std::string header, line, extra;
@@ -149,20 +160,31 @@ void floating_row(const fs::path& p, double& dx, std::string& mode) {
         return v;
     };
     const auto names = split(header), cells = split(line);
-    int idx = -1, imode = -1;
-    for (std::size_t k = 0; k < names.size(); ++k) {
-        if (names[k] == "dx [m]") idx = static_cast<int>(k);
-        if (names[k] == "mode") imode = static_cast<int>(k);
-    }
-    if (idx < 0 || imode < 0 || cells.size() != names.size())
-        throw RunError(p.string() + ": expected columns 'dx [m]' and mode in every row");
-    try {
-        dx = std::stod(cells[idx]);
-    } catch (const std::exception&) {
-        throw RunError(p.string() + ": dx [m] \"" + cells[idx] + "\" is not a number");
-    }
-    mode = cells[imode];
+    if (cells.size() != names.size()) throw RunError(p.string() + ": the body's row and the header differ in length");
+    auto cell = [&](const char* name) -> const std::string& {
+        for (std::size_t k = 0; k < names.size(); ++k)
+            if (names[k] == name) return cells[k];
+        throw RunError(p.string() + ": no column '" + std::string(name) + "'");
+    };
+    auto number = [&](const char* name) {
+        const std::string& v = cell(name);
+        try {
+            return std::stod(v);
+        } catch (const std::exception&) {
+            throw RunError(p.string() + ": " + name + " \"" + v + "\" is not a number");
+        }
+    };
+    FloatingRow r;
+    r.dx = number("dx [m]");
+    r.final_speed = number("final_speed [m/s]");
+    r.mode = cell("mode");
+    const std::string& moving = cell("still_moving");
+    if (moving != "yes" && moving != "no") throw RunError(p.string() + ": still_moving \"" + moving + "\" is not yes or no");
+    r.still_moving = moving == "yes";
+    return r;
 }
+
+namespace {
 
 double position_xb0(const Study& s, const CaseSpec& c, double xb) {
     const double v = s.positions[c.position_index];
@@ -225,14 +247,26 @@ void run_boulder(const Study& s, const fs::path& outdir, const CaseSpec& c, int 
         throw RunError((dir / "case.xml").string() + ": cannot write");
     step(gencase_args(s, c, dir));
     step(run_args(s, c, dir, threads));
-    const json summary = finished_run(dir / "case");
+    json summary = finished_run(dir / "case");
     step(post_args(c, dir));
-
-    double dx = 0;
-    std::string mode;
-    floating_row(dir / "floating_summary.csv", dx, mode);
+    FloatingRow row = read_floating_row(dir / "floating_summary.csv");
+    // A boulder still moving has no final displacement yet: run on from the checkpoint
+    // (bit-identical to one longer run), 1 s x sqrt(S) at a time, up to settle_tmax (to the
+    // 10 digits --tmax is written with).
+    const double settle = s.settle_tmax > 0 ? s.settle_tmax * std::sqrt(c.scale) : -1;
+    for (double t = summary.value("simulated_seconds", 0.0); row.still_moving && t < settle * (1 - 1e-9);) {
+        t = std::min(settle, t + std::sqrt(c.scale));
+        std::cout << "campaign: the boulder still moves (" << format_number(row.final_speed) << " m/s): on to t = "
+                  << format_number(t) << " s" << std::endl;
+        step({"run", (dir / "case").string(), "--threads", std::to_string(threads), "--no-vtk", "--restart", "--tmax",
+              format_number(t)});
+        summary = finished_run(dir / "case");
+        step(post_args(c, dir));
+        row = read_floating_row(dir / "floating_summary.csv");
+    }
+    const std::string& mode = row.mode;
     // Shoreward positive: the slope rises towards the shore.
-    const double displacement = s.gradient > 0 ? dx : -dx;
+    const double displacement = s.gradient > 0 ? row.dx : -row.dx;
     json r;
     r["boulder"] = p.boulder.name;
     r["scale"] = c.scale;
@@ -241,9 +275,25 @@ void run_boulder(const Study& s, const fs::path& outdir, const CaseSpec& c, int 
     r["displacement"] = displacement;
     r["displacement_over_S"] = displacement / c.scale;
     r["mode"] = mode;
-    r["wall_time"] = summary.value("wall_seconds", 0.0);
+    r["wall_time"] = summary.value("wall_seconds_total", summary.value("wall_seconds", 0.0));
     write_text_atomic(dir / "result.json", r.dump(2) + "\n");
     std::cout << "campaign: displacement " << format_number(displacement) << " m (" << mode << ")" << std::endl;
+}
+
+// A width twin: the original case's floating summary and result, under this boulder's name.
+void run_twin(const Study& s, const fs::path& outdir, const CaseSpec& c) {
+    const CaseSpec o = original_of(s, c);
+    std::string why;
+    if (!case_done(s, outdir, o, &why))
+        throw RunError("its width twin " + o.id + " is not done (" + why + ")");
+    const fs::path dir = case_dir(outdir, c), from = case_dir(outdir, o);
+    std::cout << "campaign: " << s.boulders[c.boulder_index].name << " differs from " << s.boulders[o.boulder_index].name
+              << " only in W, which a 2-D case cannot resolve: copying the result of " << o.id << std::endl;
+    write_text_atomic(dir / "floating_summary.csv", read_text(from / "floating_summary.csv"));
+    json r = read_json(from / "result.json");
+    r["boulder"] = s.boulders[c.boulder_index].name;
+    r["run"] = o.id;
+    write_text_atomic(dir / "result.json", r.dump(2) + "\n");
 }
 
 }  // namespace
@@ -256,6 +306,11 @@ double case_tmax(const Study& s, const CaseSpec& c) {
 std::string case_fingerprint(const Study& s, const CaseSpec& c) {
     std::ostringstream f;
     f.precision(17);
+    if (!c.twin_of.empty()) {
+        const Boulder& b = s.boulders[c.boulder_index];
+        f << "width twin " << b.name << " " << b.width << " of " << case_fingerprint(s, original_of(s, c));
+        return fnv1a(f.str());
+    }
     f << "base " << read_text(s.basecase) << "\nbreaking base "
       << (s.breaking_basecase.empty() ? std::string() : read_text(s.breaking_basecase)) << "\nscale " << c.scale << " dp " << s.dp << " tmax " << case_tmax(s, c);
     if (c.kind == CaseSpec::Kind::Boulder) {
@@ -279,12 +334,25 @@ bool case_done(const Study& s, const fs::path& outdir, const CaseSpec& c, std::s
         const json done = read_json(dir / kDone);
         if (done.value("fingerprint", std::string()) != case_fingerprint(s, c))
             return no("DONE was written for other inputs (the study or base case changed)");
-        finished_run(dir / "case");
+        if (c.twin_of.empty()) finished_run(dir / "case");
         if (c.kind == CaseSpec::Kind::Breaking) {
             breaking_xb(dir);
         } else {
             if (!fs::exists(dir / "floating_summary.csv")) return no("floating_summary.csv is missing");
-            read_result(dir / "result.json");
+            const BoulderResult r = read_result(dir / "result.json");
+            // The boulder was placed from its breaking case's X_b: if that changed since
+            // (breaking.json written again), so did the case.
+            const double xb0 = position_xb0(s, c, breaking_xb(breaking_dir(outdir, c)));
+            if (std::abs(r.xb0 - xb0) > 1e-9 * std::max(1.0, std::abs(xb0)))
+                return no("its boulder was placed at X_B0 = " + format_number(r.xb0) + " m, but its breaking case now gives " +
+                          format_number(xb0) + " m");
+            // settle_tmax is not in the fingerprint: a boulder that stopped is done whatever
+            // it is; one still moving before it is not (the case runs again, to it).
+            const double settle = s.settle_tmax * std::sqrt(c.scale);
+            const fs::path run_dir = c.twin_of.empty() ? dir : case_dir(outdir, original_of(s, c));
+            if (s.settle_tmax > 0 && read_floating_row(dir / "floating_summary.csv").still_moving &&
+                finished_run(run_dir / "case").value("simulated_seconds", 0.0) < settle * (1 - 1e-9))
+                return no("its boulder still moved at the end, before settle_tmax");
         }
     } catch (const std::exception& e) {
         return no(e.what());
@@ -305,6 +373,7 @@ int run_case(const Study& s, const fs::path& outdir, const CaseSpec& c, int thre
               << threads << " threads, started " << utc_now() << std::endl;
     try {
         if (c.kind == CaseSpec::Kind::Breaking) run_breaking(s, outdir, c, threads);
+        else if (!c.twin_of.empty()) run_twin(s, outdir, c);
         else run_boulder(s, outdir, c, threads);
         // Last: DONE says everything above finished and checked out.
         write_text_atomic(dir / kDone, json{{"fingerprint", case_fingerprint(s, c)}, {"finished_utc", utc_now()}}.dump() + "\n");
@@ -323,6 +392,11 @@ std::vector<std::string> describe_case(const Study& s, const fs::path& outdir, c
     const fs::path dir = case_dir(outdir, c);
     const fs::path exe = tool_exe();
     std::vector<std::string> out;
+    if (!c.twin_of.empty()) {
+        out.push_back("(copies the result of " + c.twin_of + " once it is done: in 2-D " +
+                      s.boulders[c.boulder_index].name + " differs from it only in W)");
+        return out;
+    }
     if (c.kind == CaseSpec::Kind::Breaking) {
         out.push_back(c.scale == 1 ? "cp " + shell_quote(s.basecase.string()) + " " + shell_quote(base_xml(outdir, c).string())
                                    : command_line(exe, scale_args(s, c, outdir)));
@@ -337,6 +411,10 @@ std::vector<std::string> describe_case(const Study& s, const fs::path& outdir, c
     out.push_back(command_line(exe, gencase_args(s, c, dir)));
     out.push_back(command_line(exe, run_args(s, c, dir, threads)));
     out.push_back(command_line(exe, post_args(c, dir)));
+    if (c.kind == CaseSpec::Kind::Boulder && s.settle_tmax > 0)
+        out.push_back("(while the boulder still moves: run --restart, " + format_number(std::sqrt(c.scale)) +
+                      " s more at a time, and post again, up to t = " + format_number(s.settle_tmax * std::sqrt(c.scale)) +
+                      " s)");
     return out;
 }
 
@@ -353,6 +431,26 @@ BoulderResult read_result(const fs::path& p) {
     r.displacement = json_number(j, "displacement", p);
     r.displacement_over_s = json_number(j, "displacement_over_S", p);
     r.wall_time = json_number(j, "wall_time", p);
+    r.run = j.value("run", std::string());
+    return r;
+}
+
+BreakingResult read_breaking_result(const fs::path& dir) {
+    const fs::path p = dir / "breaking.json";
+    BreakingResult b;
+    b.xb = breaking_xb(dir);
+    b.tb = json_number(read_json(p), "tb", p);
+    const json run = finished_run(dir / "case");
+    b.wall_time = run.value("wall_seconds_total", run.value("wall_seconds", 0.0));
+    return b;
+}
+
+BoulderResult read_case_result(const fs::path& dir, const std::string& id) {
+    BoulderResult r = read_result(dir / "result.json");
+    const FloatingRow f = read_floating_row(dir / "floating_summary.csv");
+    r.final_speed = f.final_speed;
+    r.still_moving = f.still_moving;
+    if (r.run.empty()) r.run = id;
     return r;
 }
 

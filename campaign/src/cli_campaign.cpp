@@ -11,12 +11,13 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <sstream>
 
 namespace surge::campaign {
 
 void add_command(CLI::App& app) {
     struct Args {
-        std::string study, outdir, engine = "local", case_id;
+        std::string study, outdir, engine = "local", case_id, part, sbatch;
         int jobs = 0, threads = 1;
         bool dry_run = false, no_plot = false;
     };
@@ -34,18 +35,23 @@ void add_command(CLI::App& app) {
         ->check(cli::number_in(1, 1e6));
     cmd->add_flag("--dry-run", a->dry_run, "print the cases and their commands (slurm: write the job scripts), run nothing");
     cmd->add_option("-o,--output", a->outdir, "campaign folder (default: ./campaign_NAME)");
+    cmd->add_option("--sbatch", a->sbatch,
+                    "slurm: more sbatch arguments for every job, whitespace-separated, e.g. "
+                    "\"--time=12:00:00 --partition=compute --account=coast --mem-per-cpu=4G\"");
     cmd->add_flag("--no-plot", a->no_plot, "do not run scripts/plot_displacement.py on results.csv");
     // The per-case form both engines run (one job of the campaign); not for users.
     cmd->add_option("--case", a->case_id, "run one case of the study (used by the engines)")->group("");
     cmd->add_option("--threads", a->threads, "threads of the case's run (with --case)")->group("")
         ->check(cli::number_in(1, 1e6));
+    cmd->add_option("--part", a->part, "the part of the study the case belongs to (with --case)")->group("");
     cmd->callback([a] {
         const Study s = read_study(a->study);
         CampaignOptions o;
         o.study_file = std::filesystem::absolute(a->study).lexically_normal();
         o.outdir = std::filesystem::absolute(a->outdir.empty() ? "campaign_" + s.name : a->outdir).lexically_normal();
         if (!a->case_id.empty()) {
-            const int rc = run_case(s, o.outdir, find_case(plan_cases(s), a->case_id), a->threads);
+            const Study& part = study_part(s, a->part);
+            const int rc = run_case(part, o.outdir, find_case(plan_cases(part), a->case_id), a->threads);
             if (rc != 0) throw CLI::RuntimeError(rc);
             return;
         }
@@ -53,6 +59,14 @@ void add_command(CLI::App& app) {
         o.jobs = a->jobs;
         o.dry_run = a->dry_run;
         o.plot = !a->no_plot;
+        std::istringstream words(a->sbatch);
+        for (std::string w; words >> w;) {
+            if (w.rfind("--", 0) != 0)
+                throw InputError("--sbatch", 0, "", "'" + w + "': expected sbatch options of the form --name=value");
+            o.sbatch.push_back(w);
+        }
+        if (!o.sbatch.empty() && o.engine != "slurm")
+            throw InputError("--sbatch", 0, "", "only with --engine slurm");
         const int rc = run_campaign(s, o);
         if (rc != 0) throw CLI::RuntimeError(rc);
     });

@@ -49,7 +49,7 @@ void run_local(const Study& s, const CampaignOptions& o, StatusBoard& board) {
     for (;;) {
         // Start what is ready, in plan order (breaking cases come first).
         for (std::size_t i = 0; i < cases.size() && static_cast<int>(running.size()) < jobs; ++i) {
-            if (cases[i].state != CaseState::Pending) continue;
+            if (cases[i].state != CaseState::Pending || !cases[i].spec.twin_of.empty()) continue;
             const CaseSpec& c = cases[i].spec;
             if (c.kind == CaseSpec::Kind::Boulder) {
                 const std::size_t b = breaking_index(board, c);
@@ -64,8 +64,8 @@ void run_local(const Study& s, const CampaignOptions& o, StatusBoard& board) {
             fs::create_directories(dir);
             std::error_code ec;
             for (const char* stale : {kLog, kRunning, kFailed}) fs::remove(dir / stale, ec);
-            const std::vector<std::string> args{"campaign", o.study_file.string(), "--case", c.id, "-o",
-                                                o.outdir.string(), "--threads", std::to_string(threads)};
+            std::vector<std::string> args = case_command(o, c.id);
+            args.insert(args.end(), {"--threads", std::to_string(threads)});
             running[spawn_logged(self, args, board.log_of(i))] = i;
             board.set(i, CaseState::Running);
         }
@@ -93,7 +93,8 @@ void run_local(const Study& s, const CampaignOptions& o, StatusBoard& board) {
     }
     // Whatever is still pending could never start (its breaking case failed).
     for (std::size_t i = 0; i < cases.size(); ++i)
-        if (cases[i].state == CaseState::Pending) board.set(i, CaseState::Failed, "not run");
+        if (cases[i].state == CaseState::Pending && cases[i].spec.twin_of.empty())
+            board.set(i, CaseState::Failed, "not run");
 }
 
 }  // namespace surge::campaign

@@ -61,15 +61,15 @@ std::string first_line(const fs::path& p) {
 void write_case_script(const Study& s, const CampaignOptions& o, const CaseSpec& c, int threads) {
     const fs::path dir = o.outdir / c.id;
     fs::create_directories(dir);
+    std::vector<std::string> args = case_command(o, c.id);
+    args.insert(args.end(), {"--threads", std::to_string(threads)});
     std::ostringstream sh;
     sh << "#!/bin/bash\n# surge campaign: case " << c.id << " of study " << s.name << " (" << o.study_file.string()
        << ")\n";
     if (const char* fake = std::getenv("SURGE_EXE"))
         if (*fake) sh << "export SURGE_EXE=" << shell_quote(fake) << "\n";
     sh << "exec >" << shell_quote((dir / kLog).string()) << " 2>&1\n"
-       << "exec " << command_line(self_exe(), {"campaign", o.study_file.string(), "--case", c.id, "-o",
-                                               o.outdir.string(), "--threads", std::to_string(threads)})
-       << "\n";
+       << "exec " << command_line(self_exe(), args) << "\n";
     write_script(dir / "job.sh", sh.str());
 }
 
@@ -102,6 +102,7 @@ std::string sbatch_line(const Study& s, const CampaignOptions& o, const std::str
         args.push_back("--dependency=" + dependency);
         args.push_back("--kill-on-invalid-dep=yes");
     }
+    args.insert(args.end(), o.sbatch.begin(), o.sbatch.end());  // the cluster's own (--time, ...)
     args.push_back(script.string());
     return command_line("sbatch", args);
 }
@@ -134,7 +135,7 @@ void read_markers(const CampaignOptions& o, StatusBoard& board, bool final) {
     auto& cases = board.cases();
     for (std::size_t i = 0; i < cases.size(); ++i) {
         if (cases[i].state == CaseState::Skipped || cases[i].state == CaseState::Done ||
-            cases[i].state == CaseState::Failed)
+            cases[i].state == CaseState::Failed || !cases[i].spec.twin_of.empty())
             continue;
         const fs::path dir = o.outdir / cases[i].spec.id;
         if (fs::exists(dir / kDone)) board.set(i, CaseState::Done);
@@ -157,7 +158,7 @@ void run_slurm(const Study& s, const CampaignOptions& o, StatusBoard& board) {
     std::map<int, int> breaking_task;
     std::map<int, std::vector<std::string>> boulder_ids;
     for (const CaseStatus& c : cases) {
-        if (c.state != CaseState::Pending) continue;
+        if (c.state != CaseState::Pending || !c.spec.twin_of.empty()) continue;
         write_case_script(s, o, c.spec, threads);
         std::error_code ec;
         for (const char* stale : {kRunning, kFailed, kDone}) fs::remove(o.outdir / c.spec.id / stale, ec);

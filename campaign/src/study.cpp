@@ -85,23 +85,108 @@ Boulder read_boulder(const std::string& file, const Elem* e) {
     return b;
 }
 
-// In 2-D a case is per metre of width: boulders that differ only in W give identical cases.
-void warn_width_only(Study& s) {
+// In 2-D a case is per metre of width: boulders that differ only in W give identical cases,
+// so the later one is run as the earlier one's twin (its rows copied, not recomputed).
+void find_width_twins(Study& s) {
     for (std::size_t i = 0; i < s.boulders.size(); ++i)
         for (std::size_t j = 0; j < i; ++j) {
             const Boulder &a = s.boulders[j], &b = s.boulders[i];
-            if (a.length == b.length && a.height == b.height && a.density == b.density &&
+            if (a.width_twin_of < 0 && a.length == b.length && a.height == b.height && a.density == b.density &&
                 a.kfric == b.kfric && a.restitution == b.restitution && a.width != b.width) {
+                s.boulders[i].width_twin_of = static_cast<int>(j);
                 s.warnings.push_back(s.file.string() + ":" + std::to_string(b.line) +
                                      ": <boulder>: warning: 2-D study: " + b.name + " differs from " +
                                      a.name + " only in width W, which a 2-D case (per metre of "
-                                     "width) cannot resolve: it will behave as " + a.name);
+                                     "width) cannot resolve: its cases are not run, their rows are " +
+                                     a.name + "'s");
                 break;
             }
         }
 }
 
+// The names of attribute `attr` of e (whitespace-separated), each one of `known`.
+std::vector<std::string> req_names(const std::string& file, const Elem* e, const char* attr,
+                                   const std::vector<std::string>& known, const char* what) {
+    const char* text = e->Attribute(attr);
+    if (!text) xml::fail(file, e, std::string("missing attribute ") + attr);
+    std::vector<std::string> out;
+    std::string known_list;
+    for (const std::string& k : known) known_list += (known_list.empty() ? "" : ", ") + k;
+    for (const char* c = text; *c;) {
+        while (*c && std::isspace(static_cast<unsigned char>(*c))) ++c;
+        const char* start = c;
+        while (*c && !std::isspace(static_cast<unsigned char>(*c))) ++c;
+        if (c == start) break;
+        const std::string name(start, c);
+        if (std::find(known.begin(), known.end(), name) == known.end())
+            xml::fail(file, e, std::string(attr) + ": " + name + " is not one of the study's " + what + " (" + known_list + ")");
+        out.push_back(name);
+    }
+    if (out.empty()) xml::fail(file, e, std::string("attribute ") + attr + " lists nothing");
+    return out;
+}
+
+// The values of attribute `attr` of e, each one of the study's `known` values.
+std::vector<double> req_subset(const std::string& file, const Elem* e, const char* attr, const std::vector<double>& known,
+                               const char* what) {
+    std::vector<double> out = xml::req_numbers(file, e, attr);
+    for (double v : out)
+        if (std::find(known.begin(), known.end(), v) == known.end())
+            xml::fail(file, e, std::string(attr) + ": " + format_number(v) + " is not one of the study's " + what);
+    return out;
+}
+
+// <convergence basecase="..." boulders="B111 B211" positions="0.95 1" scales="1" [dp]
+// [breaking]>: the study again, a subset of it on another base case.
+std::shared_ptr<const Study> read_convergence(const std::string& file, const fs::path& path, const Elem* e,
+                                              const Study& s) {
+    xml::check_attributes(file, e, {"basecase", "breaking", "dp", "boulders", "positions", "scales"});
+    auto c = std::make_shared<Study>(s);
+    c->name = s.name + "_convergence";
+    c->report_page.clear();
+    c->warnings.clear();
+    c->convergence = nullptr;
+    const char* base = e->Attribute("basecase");
+    if (!base || !*base) xml::fail(file, e, "missing attribute basecase (the finer base case)");
+    c->basecase = fs::absolute(path.parent_path() / base).lexically_normal();
+    if (!fs::is_regular_file(c->basecase)) xml::fail(file, e, "base case " + c->basecase.string() + " does not exist");
+    c->basecase_dim = base_dimension(file, e, c->basecase);
+    if (c->basecase_dim != s.basecase_dim)
+        xml::fail(file, e, "base case " + c->basecase.string() + " is " + std::to_string(c->basecase_dim) +
+                               "-D, the study's is " + std::to_string(s.basecase_dim) + "-D");
+    c->breaking_basecase.clear();
+    if (const char* b = e->Attribute("breaking"); b && *b) {
+        c->breaking_basecase = fs::absolute(path.parent_path() / b).lexically_normal();
+        if (!fs::is_regular_file(c->breaking_basecase))
+            xml::fail(file, e, "base case " + c->breaking_basecase.string() + " does not exist");
+    } else if (!s.breaking_basecase.empty()) {
+        xml::fail(file, e, "the study gives <breaking basecase>: give the finer breaking base case as breaking=\"...\"");
+    }
+    c->dp = xml::opt_number(file, e, "dp", -1);
+    if (xml::has(e, "dp")) require_positive(file, e, "dp", c->dp);
+    std::vector<std::string> names;
+    for (const Boulder& b : s.boulders) names.push_back(b.name);
+    const auto chosen = req_names(file, e, "boulders", names, "boulders");
+    c->boulders.clear();
+    for (const Boulder& b : s.boulders)
+        if (std::find(chosen.begin(), chosen.end(), b.name) != chosen.end()) {
+            c->boulders.push_back(b);
+            c->boulders.back().width_twin_of = -1;
+        }
+    c->positions = req_subset(file, e, "positions", s.positions, s.use_offsets ? "offsets" : "ratios");
+    c->scales = req_subset(file, e, "scales", s.scales, "scales");
+    if (c->basecase_dim == 2) find_width_twins(*c);
+    return c;
+}
+
 }  // namespace
+
+const Study& study_part(const Study& s, const std::string& part) {
+    if (part.empty()) return s;
+    if (part == kConvergencePart && s.convergence) return *s.convergence;
+    throw InputError("--part", 0, "", "study " + s.name + " has no part " + part +
+                                          (part == kConvergencePart ? " (no <convergence>)" : ""));
+}
 
 Study read_study(const fs::path& path) {
     const std::string file = path.string();
@@ -122,11 +207,12 @@ Study read_study(const fs::path& path) {
     const Elem* slope = nullptr;
     const Elem* positions = nullptr;
     const Elem* scales = nullptr;
+    const Elem* convergence = nullptr;
     for (const Elem* e = root->FirstChildElement(); e; e = e->NextSiblingElement()) {
         const std::string n = e->Name();
-        static const char* kKnown[] = {"basecase", "breaking", "slope", "flume", "boulder", "positions", "scales", "run", "dp"};
+        static const char* kKnown[] = {"basecase", "breaking", "slope", "flume", "boulder", "positions", "scales", "run", "dp", "report", "convergence"};
         if (std::none_of(std::begin(kKnown), std::end(kKnown), [&](const char* k) { return n == k; }))
-            xml::fail(file, e, "unknown element (expected basecase, breaking, slope, flume, boulder, positions, scales, run or dp)");
+            xml::fail(file, e, "unknown element (expected basecase, breaking, slope, flume, boulder, positions, scales, run, dp, report or convergence)");
         if (n != "boulder" && seen.count(n))
             xml::fail(file, e, "given twice (first at line " + std::to_string(seen[n]->GetLineNum()) + ")");
         seen[n] = e;
@@ -169,16 +255,32 @@ Study read_study(const fs::path& path) {
                 if (!(v > 0)) xml::fail(file, e, "scales must be positive (got " + format_number(v) + ")");
             scales = e;
         } else if (n == "run") {
-            xml::check_attributes(file, e, {"breaking_tmax", "boulder_tmax", "threads"});
+            xml::check_attributes(file, e, {"breaking_tmax", "boulder_tmax", "settle_tmax", "threads"});
             s.breaking_tmax = xml::opt_number(file, e, "breaking_tmax", -1);
             s.boulder_tmax = xml::opt_number(file, e, "boulder_tmax", -1);
+            s.settle_tmax = xml::opt_number(file, e, "settle_tmax", -1);
             if (xml::has(e, "breaking_tmax")) require_positive(file, e, "breaking_tmax", s.breaking_tmax);
             if (xml::has(e, "boulder_tmax")) require_positive(file, e, "boulder_tmax", s.boulder_tmax);
+            if (xml::has(e, "settle_tmax")) require_positive(file, e, "settle_tmax", s.settle_tmax);
+            if (s.settle_tmax > 0 && s.boulder_tmax > 0 && !(s.settle_tmax > s.boulder_tmax))
+                xml::fail(file, e, "attribute settle_tmax must be above boulder_tmax (got " + format_number(s.settle_tmax) +
+                                       " <= " + format_number(s.boulder_tmax) + ")");
             if (xml::has(e, "threads")) {
                 const double t = xml::req_number(file, e, "threads");
                 if (t < 1 || t != std::floor(t)) xml::fail(file, e, "attribute threads must be a whole number >= 1");
                 s.threads = static_cast<int>(t);
             }
+        } else if (n == "convergence") {
+            convergence = e;  // read last: it picks from the boulders, positions and scales
+        } else if (n == "report") {
+            xml::check_attributes(file, e, {"page"});
+            const char* page = e->Attribute("page");
+            if (!page || !*page) xml::fail(file, e, "missing attribute page (the results page to write, e.g. ../../docs/study.md)");
+            s.report_page = fs::absolute(path.parent_path() / page).lexically_normal();
+            if (s.report_page.extension() != ".md")
+                xml::fail(file, e, "attribute page must name a Markdown file ending in .md (got " + std::string(page) + ")");
+            if (!fs::is_directory(s.report_page.parent_path()))
+                xml::fail(file, e, "the folder of page " + s.report_page.parent_path().string() + " does not exist");
         } else if (n == "dp") {
             xml::check_attributes(file, e, {"value"});
             s.dp = xml::req_number(file, e, "value");
@@ -206,7 +308,8 @@ Study read_study(const fs::path& path) {
         s.warnings.push_back(file + ":" + std::to_string(root->GetLineNum()) +
                              ": <study>: warning: 3-D base case without <breaking basecase=\"...\"/>: "
                              "surge post breaking is 2-D only, give the 2-D flume for the breaking point");
-    if (s.basecase_dim == 2) warn_width_only(s);
+    if (s.basecase_dim == 2) find_width_twins(s);
+    if (convergence) s.convergence = read_convergence(file, path, convergence, s);
     return s;
 }
 

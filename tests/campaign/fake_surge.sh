@@ -3,10 +3,12 @@
 # campaign's tests run in seconds. It writes what each tool would, with known values:
 #   scale BASE S -o OUT        copies BASE to OUT
 #   gencase XML OUTDIR [--dp]  OUTDIR/case.xml (the XML it was given) and OUTDIR/args
-#   run CASEDIR ...            CASEDIR/out/run_summary.json: finished, wall_seconds 1.5
+#   run CASEDIR ...            CASEDIR/out/run_summary.json: finished, wall_seconds 1.5, at t = --tmax (or 1)
 #   post breaking CASEDIR -o F {"xb": 2.0 x S, "tb": 1.0}, S read from .../scale_S/...
-#   post floating CASEDIR -o F one body, dx = 0.05 m, mode sliding
+#   post floating CASEDIR -o F one body, dx = 0.05 m, mode sliding, stopped (final speed 0)
 # FAKE_SURGE_FAIL=TEXT: `run` fails (status 3, run_summary "failed") when CASEDIR contains TEXT.
+# FAKE_SURGE_MOVING=TEXT: `post floating` says the body still moves (4 mm/s) when CASEDIR
+# contains TEXT.
 # FAKE_SURGE_LOG=FILE: every call is appended to FILE (one line each).
 set -euo pipefail
 [ -n "${FAKE_SURGE_LOG:-}" ] && echo "$*" >> "$FAKE_SURGE_LOG"
@@ -28,7 +30,8 @@ case "$1" in
       echo "fake run: blow-up in $casedir" >&2
       exit 3
     fi
-    echo '{"status": "finished", "message": "fake", "wall_seconds": 1.5}' > "$casedir/out/run_summary.json" ;;
+    t=$(echo "${*:3}" | sed -n 's/.*--tmax \([0-9.eE+-]*\).*/\1/p')
+    echo "{\"status\": \"finished\", \"message\": \"fake\", \"wall_seconds\": 1.5, \"simulated_seconds\": ${t:-1}}" > "$casedir/out/run_summary.json" ;;
   post)
     [ "$4" = "-o" ] || { echo "fake post: usage post TOOL CASEDIR -o FILE" >&2; exit 2; }
     case "$2" in
@@ -38,7 +41,11 @@ case "$1" in
         echo "{\"xb\": $xb, \"tb\": 1.0, \"hb\": 0.03}" > "$5" ;;
       floating)
         printf 'body,mkbound,mk,t0 [s],t1 [s],x0 [m],y0 [m],z0 [m],x1 [m],y1 [m],z1 [m],dx [m],displacement [m],max_speed [m/s],max_rotation [deg],final_speed [m/s],mode,still_moving\n' > "$5"
-        printf 'B111,20,30,0,1,2,0,0.03,2.05,0,0.035,0.05,0.0502,0.3,2,0,sliding,no\n' >> "$5" ;;
+        if [ -n "${FAKE_SURGE_MOVING:-}" ] && [[ "$3" == *"$FAKE_SURGE_MOVING"* ]]; then
+          printf 'B111,20,30,0,1,2,0,0.03,2.05,0,0.035,0.05,0.0502,0.3,2,0.004,sliding,yes\n' >> "$5"
+        else
+          printf 'B111,20,30,0,1,2,0,0.03,2.05,0,0.035,0.05,0.0502,0.3,2,0,sliding,no\n' >> "$5"
+        fi ;;
       *) echo "fake post: unknown tool $2" >&2; exit 2 ;;
     esac ;;
   *) echo "fake surge: unknown command $1" >&2; exit 2 ;;

@@ -33,7 +33,9 @@ std::vector<std::string> lines(const std::string& text) {
 
 std::size_t count_lines(const fs::path& p) { return fs::exists(p) ? lines(slurp(p)).size() : 0; }
 
-const char* kHeader = "boulder,scale,xb0_over_xb,xb0 [m],displacement [m],displacement_over_S [m],mode,wall_time [s]";
+const char* kHeader =
+    "boulder,scale,xb0_over_xb,xb0 [m],displacement [m],displacement_over_S [m],mode,wall_time [s],"
+    "final_speed [m/s],still_moving,run";
 
 // A campaign folder with its study (2 scales x 2 boulders x 2 positions = 8 boulder cases)
 // and the fake tools switched on for this process and its children.
@@ -47,19 +49,21 @@ protected:
         setenv("SURGE_EXE", (surge::test::source_dir() / "tests" / "campaign" / "fake_surge.sh").c_str(), 1);
         setenv("FAKE_SURGE_LOG", calls.c_str(), 1);
         unsetenv("FAKE_SURGE_FAIL");
+        unsetenv("FAKE_SURGE_MOVING");
     }
     void TearDown() override {
         unsetenv("SURGE_EXE");
         unsetenv("FAKE_SURGE_LOG");
         unsetenv("FAKE_SURGE_FAIL");
+        unsetenv("FAKE_SURGE_MOVING");
     }
-    void write_study(const std::string& positions, const std::string& run) {
+    void write_study(const std::string& positions, const std::string& run, const std::string& more_boulders = "") {
         surge::test::write_file(
             study, "<study name=\"t\">\n<basecase file=\"" + surge::test::example("flume2d_coarse.xml").string() +
                        "\"/>\n<slope toex=\"1.65\" toez=\"0\" gradient=\"0.1\"/>\n"
                        "<boulder name=\"B111\" length=\"0.01\" width=\"0.01\" height=\"0.01\" density=\"2015\" kfric=\"0.6\"/>\n"
                        "<boulder name=\"B112\" length=\"0.01\" width=\"0.01\" height=\"0.02\" density=\"2015\" kfric=\"0.6\"/>\n" +
-                       positions + "\n<scales values=\"1 20\"/>\n" + run + "\n</study>\n");
+                       more_boulders + positions + "\n<scales values=\"1 20\"/>\n" + run + "\n</study>\n");
     }
     surge::test::CommandResult campaign(const std::string& extra = "") {
         return surge::test::run_surge("campaign " + study.string() + " -o " + dir.string() + " --no-plot " + extra);
@@ -71,7 +75,7 @@ protected:
             std::stringstream ss(l);
             std::string c;
             while (std::getline(ss, c, ',')) cells.push_back(c);
-            if (cells.size() == 8 && cells[0] == b && cells[1] == s && cells[2] == r) return cells;
+            if (cells.size() == 11 && cells[0] == b && cells[1] == s && cells[2] == r) return cells;
         }
         return {};
     }
@@ -86,8 +90,13 @@ TEST_F(Campaign, RunsEveryCaseAndWritesResults) {
     ASSERT_EQ(csv.size(), 9u) << slurp(dir / "results.csv");
     EXPECT_EQ(csv[0], kHeader);
     // X_B0 = 0.95 x X_b = 0.95 x 40 m at scale 20; displacement 0.05 m, / S = 0.0025 m.
-    EXPECT_EQ(row("B111", "20", "0.95"), (std::vector<std::string>{"B111", "20", "0.95", "38", "0.05", "0.0025", "sliding", "1.5"}));
-    EXPECT_EQ(row("B112", "1", "1"), (std::vector<std::string>{"B112", "1", "1", "2", "0.05", "0.05", "sliding", "1.5"}));
+    EXPECT_EQ(row("B111", "20", "0.95"), (std::vector<std::string>{"B111", "20", "0.95", "38", "0.05", "0.0025", "sliding",
+                                                                    "1.5", "0", "no", "scale_20/B111_r0.95"}));
+    EXPECT_EQ(row("B112", "1", "1"), (std::vector<std::string>{"B112", "1", "1", "2", "0.05", "0.05", "sliding", "1.5", "0",
+                                                                "no", "scale_1/B112_r1"}));
+    // X_b and t_b per scale, and t_b / sqrt(S) = 1 / sqrt(20).
+    EXPECT_EQ(slurp(dir / "breaking.csv"),
+              "scale,xb [m],xb_over_S [m],tb [s],tb_over_sqrtS [s],wall_time [s]\n1,2,2,1,1,1.5\n20,40,2,1,0.2236067977,1.5\n");
     // Breaking run: tmax 3 s x sqrt(S); boulder: 2 s x sqrt(20) = 8.94427191 s; all cores for one job.
     const int threads = surge::campaign::available_cores();
     EXPECT_EQ(slurp(dir / "scale_20" / "breaking" / "case" / "run_args"),
@@ -126,6 +135,14 @@ TEST_F(Campaign, RerunSkipsFinishedCases) {
     write_study("<positions ratios=\"0.95 1.0\"/>", "<run breaking_tmax=\"3\" boulder_tmax=\"2.5\"/>");
     ASSERT_EQ(campaign().exit_code, 0);
     EXPECT_EQ(count_lines(calls), first + 3 + 8u * 3);
+
+    // A breaking point found again elsewhere (breaking.json rewritten, the breaking case
+    // still done): the boulders of that scale were placed from the old X_b and run again.
+    surge::test::write_file(dir / "scale_1" / "breaking" / "breaking.json", "{\"xb\": 2.1, \"tb\": 1.0}\n");
+    const auto moved = campaign();
+    ASSERT_EQ(moved.exit_code, 0) << moved.output;
+    EXPECT_EQ(count_lines(calls), first + 3 + 8u * 3 + 4u * 3);
+    EXPECT_EQ(row("B111", "1", "1")[3], "2.1");
 }
 
 TEST_F(Campaign, FailingCaseIsReportedWithItsLogWhileOthersFinish) {
@@ -170,6 +187,27 @@ TEST_F(Campaign, DryRunRunsNothing) {
     EXPECT_NE(r.output.find("--tmax 8.94427191"), std::string::npos) << r.output;
 }
 
+// --engine slurm --dry-run: the job scripts and the sbatch lines, with the cluster's own
+// arguments from --sbatch on every line; nothing is submitted.
+TEST_F(Campaign, SlurmDryRunWritesScriptsWithTheClustersArguments) {
+    const auto r = campaign("--engine slurm --dry-run --jobs 4 --sbatch '--time=02:00:00 --partition=compute'");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_EQ(count_lines(calls), 0u);
+    EXPECT_NE(r.output.find("would submit: sbatch --parsable --job-name=surge-t-breaking --array=0-1%4"), std::string::npos)
+        << r.output;
+    std::size_t lines_with = 0, at = 0;
+    while ((at = r.output.find("--time=02:00:00 --partition=compute ", at)) != std::string::npos) ++lines_with, ++at;
+    EXPECT_EQ(lines_with, 3u) << r.output;  // breaking, boulders_scale_1, boulders_scale_20
+    EXPECT_NE(slurp(dir / "scale_20" / "B112_r1" / "job.sh").find("--case scale_20/B112_r1 -o"), std::string::npos);
+    const auto bad = campaign("--engine slurm --dry-run --sbatch 'time=1'");
+    EXPECT_NE(bad.exit_code, 0);
+    EXPECT_NE(bad.output.find("--sbatch: 'time=1': expected sbatch options of the form --name=value"), std::string::npos)
+        << bad.output;
+    const auto local = campaign("--sbatch=--time=1");
+    EXPECT_NE(local.exit_code, 0);
+    EXPECT_NE(local.output.find("--sbatch: only with --engine slurm"), std::string::npos) << local.output;
+}
+
 // --jobs N: each case gets max(1, cores / N) threads, so threads never exceed the cores.
 TEST_F(Campaign, JobsShareTheCores) {
     ASSERT_EQ(campaign("--jobs 4").exit_code, 0);
@@ -181,7 +219,8 @@ TEST_F(Campaign, OffsetsAreScaled) {
     write_study("<positions offsets=\"0.1\"/>", "");
     ASSERT_EQ(campaign().exit_code, 0);
     // X_B0 = X_b + 0.1 S = 40 + 2 m at scale 20: X_B0 / X_b = 1.05. No tmax: the case's own.
-    EXPECT_EQ(row("B111", "20", "1.05"), (std::vector<std::string>{"B111", "20", "1.05", "42", "0.05", "0.0025", "sliding", "1.5"}));
+    EXPECT_EQ(row("B111", "20", "1.05"), (std::vector<std::string>{"B111", "20", "1.05", "42", "0.05", "0.0025", "sliding",
+                                                                    "1.5", "0", "no", "scale_20/B111_o0.1"}));
     EXPECT_EQ(slurp(dir / "scale_1" / "breaking" / "case" / "run_args").find("--tmax"), std::string::npos);
     EXPECT_TRUE(fs::exists(dir / "scale_20" / "B112_o0.1" / "DONE"));
 }
@@ -200,4 +239,105 @@ TEST_F(Campaign, PlotsResults) {
     const auto r = surge::test::run_surge("campaign " + study.string() + " -o " + dir.string());
     ASSERT_EQ(r.exit_code, 0) << r.output;
     EXPECT_GT(fs::file_size(dir / "displacement.png"), 10000u) << r.output;
+    // The results page (scripts/study_report.py), with its figure, from the same results.
+    const std::string page = slurp(dir / "study.md");
+    EXPECT_NE(page.find("- 8 of 8 boulder cases done"), std::string::npos) << page;
+    EXPECT_NE(page.find("| 20 | 40.0000 | 2.0000 | 1.000 | 0.224 |"), std::string::npos) << page;
+    EXPECT_NE(page.find("| B111 | 0.95 | 50.0, sliding | 2.5, sliding |"), std::string::npos) << page;
+    // dx is the same 0.05 m at both scales, so displacement / S is 20 times smaller at 20.
+    EXPECT_NE(page.find("0 of 4 pairs that slide at both scales within 25 %"), std::string::npos) << page;
+    EXPECT_NE(page.find("X_b / S within 2 % of scale 1: **holds**"), std::string::npos) << page;
+    EXPECT_GT(fs::file_size(dir / "study" / "displacement.png"), 10000u);
+}
+
+// <convergence>: its cases run after the study's, into DIR/convergence, each as the hidden
+// command with --part convergence; a rerun skips them too.
+TEST_F(Campaign, ConvergenceSubsetRunsIntoItsOwnFolder) {
+    write_study("<positions ratios=\"0.95 1.0\"/>", "<run breaking_tmax=\"3\" boulder_tmax=\"2\"/>",
+                "<convergence basecase=\"" + surge::test::example("flume2d.xml").string() +
+                    "\" boulders=\"B112\" positions=\"1.0\" scales=\"1\"/>\n");
+    const auto r = campaign();
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_EQ(count_lines(calls), 2u * 3 + 1 + 8u * 3 + 2u * 3);
+    const fs::path sub = dir / "convergence";
+    EXPECT_TRUE(fs::exists(sub / "scale_1" / "breaking" / "DONE"));
+    EXPECT_TRUE(fs::exists(sub / "scale_1" / "B112_r1" / "DONE"));
+    EXPECT_FALSE(fs::exists(sub / "scale_20"));
+    // Its gencase got the finer base case: flume2d.xml's own dp (no <dp> in either).
+    EXPECT_NE(slurp(sub / "scale_1" / "breaking" / "case.xml").find("dp=\"0.00125\""), std::string::npos);
+    EXPECT_EQ(lines(slurp(sub / "results.csv")).size(), 2u);
+    EXPECT_EQ(lines(slurp(dir / "results.csv")).size(), 9u);
+    EXPECT_NE(slurp(sub / "scale_1" / "B112_r1" / "case.log").find("of study t_convergence"), std::string::npos);
+    const auto again = campaign();
+    ASSERT_EQ(again.exit_code, 0) << again.output;
+    EXPECT_EQ(count_lines(calls), 2u * 3 + 1 + 8u * 3 + 2u * 3);
+    EXPECT_NE(again.output.find("study t_convergence: 2 cases (2 already done)"), std::string::npos) << again.output;
+}
+
+// A boulder still moving at the end of its run is flagged in results.csv.
+TEST_F(Campaign, BoulderStillMovingIsFlagged) {
+    setenv("FAKE_SURGE_MOVING", "scale_1/B112_r1/", 1);
+    ASSERT_EQ(campaign().exit_code, 0);
+    EXPECT_EQ(row("B112", "1", "1")[8], "0.004");
+    EXPECT_EQ(row("B112", "1", "1")[9], "yes");
+    EXPECT_EQ(row("B112", "1", "0.95")[9], "no");
+}
+
+// <run settle_tmax>: a boulder still moving at boulder_tmax runs on from its checkpoint,
+// sqrt(S) s at a time, until settle_tmax sqrt(S); one that stopped does not.
+TEST_F(Campaign, BoulderStillMovingRunsOnUntilSettleTmax) {
+    write_study("<positions ratios=\"0.95 1.0\"/>", "<run breaking_tmax=\"3\" boulder_tmax=\"2\" settle_tmax=\"4\"/>");
+    setenv("FAKE_SURGE_MOVING", "B112_r1/", 1);
+    ASSERT_EQ(campaign().exit_code, 0);
+    const std::string log = slurp(calls);
+    const std::string s1 = (dir / "scale_1" / "B112_r1" / "case").string();
+    EXPECT_NE(log.find("run " + s1 + " --threads "), std::string::npos);
+    for (const char* t : {"3", "4"})
+        EXPECT_NE(log.find(s1 + " --threads " + std::to_string(surge::campaign::available_cores()) +
+                           " --no-vtk --restart --tmax " + t + "\n"),
+                  std::string::npos)
+            << t << "\n" << log;
+    EXPECT_EQ(log.find(s1 + " --threads " + std::to_string(surge::campaign::available_cores()) + " --no-vtk --restart --tmax 5"),
+              std::string::npos);
+    // Scale 20: from 2 sqrt(20) = 8.94427191 s by sqrt(20) = 4.472135955 s, to 4 sqrt(20) = 17.88854382 s.
+    EXPECT_NE(log.find("--restart --tmax 13.41640786\n"), std::string::npos) << log;
+    EXPECT_NE(log.find("--restart --tmax 17.88854382\n"), std::string::npos) << log;
+    EXPECT_EQ(row("B112", "1", "1")[9], "yes");  // still moving at settle_tmax: flagged
+    std::size_t restarts = 0;
+    for (std::size_t at = 0; (at = log.find("--restart", at)) != std::string::npos; ++at) ++restarts;
+    EXPECT_EQ(restarts, 4u);  // two per scale, for B112_r1 only
+    // Done whatever settle_tmax is when the boulder stopped; run again to a later one when not.
+    const std::size_t before = count_lines(calls);
+    write_study("<positions ratios=\"0.95 1.0\"/>", "<run breaking_tmax=\"3\" boulder_tmax=\"2\" settle_tmax=\"5\"/>");
+    ASSERT_EQ(campaign().exit_code, 0);
+    EXPECT_EQ(count_lines(calls), before + 2u * (3 + 3 * 2));  // B112_r1 at both scales: 3 steps, 3 restarts
+}
+
+// In 2-D a boulder that differs from another only in W is the same case: its cases run no
+// tool and copy the other's rows, under their own name, with the run they come from.
+TEST_F(Campaign, WidthTwinCopiesTheRunsOfItsOriginal) {
+    write_study("<positions ratios=\"0.95 1.0\"/>", "<run breaking_tmax=\"3\" boulder_tmax=\"2\"/>",
+                "<boulder name=\"B121\" length=\"0.01\" width=\"0.02\" height=\"0.01\" density=\"2015\" kfric=\"0.6\"/>\n");
+    const auto r = campaign("--jobs 2");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_EQ(slurp(calls).find("B121"), std::string::npos) << "no tool may run for the twin";
+    EXPECT_EQ(count_lines(calls), 2u * 3 + 1 + 8u * 3);
+    EXPECT_NE(r.output.find("B121 differs from B111 only in width W"), std::string::npos) << r.output;
+    EXPECT_EQ(row("B121", "20", "1"), (std::vector<std::string>{"B121", "20", "1", "40", "0.05", "0.0025", "sliding", "1.5",
+                                                                 "0", "no", "scale_20/B111_r1"}));
+    EXPECT_EQ(lines(slurp(dir / "results.csv")).size(), 13u);
+    EXPECT_TRUE(fs::exists(dir / "scale_1" / "B121_r0.95" / "DONE"));
+    // The rerun skips the twins too.
+    const auto again = campaign();
+    ASSERT_EQ(again.exit_code, 0) << again.output;
+    EXPECT_NE(again.output.find("14 cases (14 already done)"), std::string::npos) << again.output;
+    EXPECT_EQ(count_lines(calls), 2u * 3 + 1 + 8u * 3);
+    // Its original failed: the twin fails without running, naming it.
+    fs::remove_all(dir);
+    setenv("FAKE_SURGE_FAIL", "scale_1/B111_r1/", 1);
+    const auto failed = campaign();
+    EXPECT_EQ(failed.exit_code, 1);
+    EXPECT_NE(failed.output.find("scale_1/B121_r1: not run: its width twin scale_1/B111_r1 is not done"), std::string::npos)
+        << failed.output;
+    EXPECT_FALSE(row("B121", "1", "0.95").empty());
 }

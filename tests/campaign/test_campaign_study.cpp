@@ -66,12 +66,14 @@ TEST(CampaignStudy, ReadsEveryEntry) {
     EXPECT_EQ(s.breaking_tmax, 2.5);
     EXPECT_EQ(s.threads, 2);
     EXPECT_EQ(s.dp, 0.005);
-    // 2 breaking cases, then 2 scales x 1 boulder x 2 positions.
+    // 2 breaking cases, then 1 boulder x 2 positions, each at both scales in turn.
     const auto cases = surge::campaign::plan_cases(s);
     ASSERT_EQ(cases.size(), 6u);
     EXPECT_EQ(cases[0].id, "scale_1/breaking");
     EXPECT_EQ(cases[1].id, "scale_20/breaking");
     EXPECT_EQ(cases[2].id, "scale_1/B111_r0.95");
+    EXPECT_EQ(cases[3].id, "scale_20/B111_r0.95");
+    EXPECT_EQ(cases[4].id, "scale_1/B111_r1");
     EXPECT_EQ(cases[5].id, "scale_20/B111_r1");
 }
 
@@ -80,8 +82,9 @@ TEST(CampaignStudy, BasecaseIsRelativeToTheStudyFile) {
     fs::create_directories(t / "sub");
     fs::copy_file(base2d(), t / "base.xml");
     surge::test::write_file(t / "sub" / "study.xml",
-                            "<study name=\"r\">\n" + good_body("../base.xml") + "</study>\n");
+                            "<study name=\"r\">\n" + good_body("../base.xml") + "<report page=\"../results.md\"/>\n</study>\n");
     EXPECT_EQ(read_study(t / "sub" / "study.xml").basecase, (t / "base.xml").lexically_normal());
+    EXPECT_EQ(read_study(t / "sub" / "study.xml").report_page, (t / "results.md").lexically_normal());
 }
 
 TEST(CampaignStudy, BadFilesGiveFileLineElement) {
@@ -90,7 +93,14 @@ TEST(CampaignStudy, BadFilesGiveFileLineElement) {
     const std::string boulder = "<boulder name=\"B111\" length=\"0.01\" width=\"0.01\" height=\"0.01\" density=\"2015\" kfric=\"0.6\"/>\n";
     const std::string rest = "<positions ratios=\"1\"/>\n<scales values=\"1\"/>\n";
     EXPECT_EQ(error_of(good_body(base2d()) + "<boulders/>\n"),
-              "8: <boulders>: unknown element (expected basecase, breaking, slope, flume, boulder, positions, scales, run or dp)");
+              "8: <boulders>: unknown element (expected basecase, breaking, slope, flume, boulder, positions, scales, run, dp, report or convergence)");
+    EXPECT_EQ(error_of(b + slope + boulder + rest + "<report/>\n"),
+              "8: <report>: missing attribute page (the results page to write, e.g. ../../docs/study.md)");
+    EXPECT_EQ(error_of(b + slope + boulder + rest + "<report page=\"study.html\"/>\n"),
+              "8: <report>: attribute page must name a Markdown file ending in .md (got study.html)");
+    EXPECT_NE(error_of(b + slope + boulder + rest + "<report page=\"no/such/folder/study.md\"/>\n")
+                  .find("8: <report>: the folder of page "),
+              std::string::npos);
     EXPECT_EQ(error_of(slope + boulder + rest), "2: <study>: missing <basecase file=\"...\"/>");
     EXPECT_EQ(error_of("<basecase file=\"/nonexistent/base.xml\"/>\n" + slope + boulder + rest),
               "3: <basecase>: base case /nonexistent/base.xml does not exist");
@@ -114,12 +124,52 @@ TEST(CampaignStudy, BadFilesGiveFileLineElement) {
               "7: <scales>: scale 20 listed twice");
     EXPECT_EQ(error_of(b + slope + boulder + rest + "<run threads=\"1.5\"/>\n"),
               "8: <run>: attribute threads must be a whole number >= 1");
+    EXPECT_EQ(error_of(b + slope + boulder + rest + "<run boulder_tmax=\"6\" settle_tmax=\"5\"/>\n"),
+              "8: <run>: attribute settle_tmax must be above boulder_tmax (got 5 <= 6)");
     EXPECT_EQ(error_of(b + b + slope + boulder + rest), "4: <basecase>: given twice (first at line 3)");
     EXPECT_EQ(error_of(b + slope + rest), "2: <study>: no <boulder .../>: nothing to study");
     EXPECT_EQ(error_of("<basecase file=\"" + base3d() + "\"/>\n" + slope + boulder + rest),
               "2: <study>: the base case is 3-D (definition pointmin.y != pointmax.y): give <flume ymid=\"...\"/>, "
               "the y of the flume's mid-plane where the boulders are centred");
     EXPECT_EQ(error_of(good_body(base2d())), "");
+}
+
+// <convergence>: the study again for some of its boulders, positions and scales, on a finer
+// base case; each must be one of the study's.
+TEST(CampaignStudy, ConvergenceIsASubsetOnAnotherBaseCase) {
+    TempDir t;
+    const std::string b211 = "<boulder name=\"B211\" length=\"0.02\" width=\"0.01\" height=\"0.01\" density=\"2015\" kfric=\"0.6\"/>\n";
+    const std::string fine = surge::test::example("flume2d.xml").string();
+    const auto s = read_study(write_study(t, good_body(base2d()) + b211 + "<convergence basecase=\"" + fine +
+                                                 "\" boulders=\"B211\" positions=\"1.0\" scales=\"1\"/>\n"));
+    ASSERT_TRUE(s.convergence);
+    const auto& c = surge::campaign::study_part(s, "convergence");
+    EXPECT_EQ(c.basecase, fs::path(fine).lexically_normal());
+    EXPECT_EQ(c.name, s.name + "_convergence");
+    ASSERT_EQ(c.boulders.size(), 1u);
+    EXPECT_EQ(c.boulders[0].name, "B211");
+    EXPECT_EQ(c.positions, (std::vector<double>{1.0}));
+    EXPECT_EQ(c.scales, (std::vector<double>{1}));
+    EXPECT_FALSE(c.convergence);
+    const auto cases = surge::campaign::plan_cases(c);
+    ASSERT_EQ(cases.size(), 2u);
+    EXPECT_EQ(cases[1].id, "scale_1/B211_r1");
+    EXPECT_EQ(&surge::campaign::study_part(s, ""), &s);
+    EXPECT_THROW(surge::campaign::study_part(read_study(write_study(t, good_body(base2d()))), "convergence"),
+                 surge::InputError);
+    const std::string head = good_body(base2d()) + "<convergence basecase=\"" + fine + "\" ";
+    EXPECT_EQ(error_of(head + "boulders=\"B112\" positions=\"1\" scales=\"1\"/>\n"),
+              "8: <convergence>: boulders: B112 is not one of the study's boulders (B111)");
+    EXPECT_EQ(error_of(head + "boulders=\"B111\" positions=\"1.05\" scales=\"1\"/>\n"),
+              "8: <convergence>: positions: 1.05 is not one of the study's ratios");
+    EXPECT_EQ(error_of(head + "boulders=\"B111\" positions=\"1\" scales=\"10\"/>\n"),
+              "8: <convergence>: scales: 10 is not one of the study's scales");
+    EXPECT_EQ(error_of(head + "boulders=\"B111\" positions=\"1\"/>\n"), "8: <convergence>: missing attribute scales");
+    EXPECT_EQ(error_of(good_body(base2d()) + "<convergence boulders=\"B111\" positions=\"1\" scales=\"1\"/>\n"),
+              "8: <convergence>: missing attribute basecase (the finer base case)");
+    EXPECT_EQ(error_of(good_body(base2d()) + "<convergence basecase=\"" + base3d() +
+                       "\" boulders=\"B111\" positions=\"1\" scales=\"1\"/>\n"),
+              "8: <convergence>: base case " + fs::path(base3d()).lexically_normal().string() + " is 3-D, the study's is 2-D");
 }
 
 TEST(CampaignStudy, MalformedXmlNamesTheLine) {
@@ -143,6 +193,13 @@ TEST(CampaignStudy, WarnsOfBouldersDifferingOnlyInWidthIn2D) {
     ASSERT_EQ(s2.warnings.size(), 1u);
     EXPECT_NE(s2.warnings[0].find(":8: <boulder>: warning: 2-D study: B121 differs from B111 only in width W"),
               std::string::npos) << s2.warnings[0];
+    EXPECT_NE(s2.warnings[0].find("its cases are not run, their rows are B111's"), std::string::npos) << s2.warnings[0];
+    EXPECT_EQ(s2.boulders[1].width_twin_of, 0);
+    EXPECT_EQ(s2.boulders[0].width_twin_of, -1);
+    // Its cases copy B111's (the same scale and position).
+    const auto cases = surge::campaign::plan_cases(s2);
+    EXPECT_EQ(cases.back().id, "scale_20/B121_r1");
+    EXPECT_EQ(cases.back().twin_of, "scale_20/B111_r1");
     // B112 (taller) is a different boulder in 2-D too: no warning.
     const std::string b112 = "<boulder name=\"B112\" length=\"0.01\" width=\"0.01\" height=\"0.02\" density=\"2015\" kfric=\"0.6\"/>\n";
     EXPECT_TRUE(read_study(write_study(t, good_body(base2d()) + b112)).warnings.empty());
@@ -152,6 +209,7 @@ TEST(CampaignStudy, WarnsOfBouldersDifferingOnlyInWidthIn2D) {
     EXPECT_EQ(s3.basecase_dim, 3);
     EXPECT_EQ(s3.breaking_basecase, fs::path(base2d()).lexically_normal());
     EXPECT_TRUE(s3.warnings.empty()) << s3.warnings[0];
+    EXPECT_EQ(s3.boulders[1].width_twin_of, -1);
     // Without <breaking>: surge post breaking is 2-D only, the study says so.
     const auto s3b = read_study(write_study(t, good_body(base3d()) + "<flume ymid=\"0.05\"/>\n"));
     ASSERT_EQ(s3b.warnings.size(), 1u);

@@ -60,6 +60,11 @@ add_test(NAME scripts.plot_displacement.two_scales
                  -- ${SURGE_SCRIPTS_PYTHON} ${scripts}/plot_displacement.py
                  ${CMAKE_CURRENT_SOURCE_DIR}/data/results.csv -o ${out}/displacement.png)
 
+# study_report.py: the results page of a campaign, on hand-made tables whose every check
+# has a known outcome (test_study_report.py).
+add_test(NAME scripts.study_report.checks
+         COMMAND ${SURGE_SCRIPTS_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_study_report.py -v)
+
 # render_particles.sh: the last part file (t = 0.1 s) of the fixture's run.
 add_test(NAME scripts.render_particles.last
          COMMAND ${check} --png ${out}/particles.png --size 600x300 --min-bytes 5000 --min-ink 0.09
@@ -181,6 +186,8 @@ add_help_test(plot_gauge "${SURGE_SCRIPTS_PYTHON};${scripts}/plot_gauge.py"
 add_help_test(plot_displacement "${SURGE_SCRIPTS_PYTHON};${scripts}/plot_displacement.py"
   "--scaled, --no-scaled" "--boulders B111,B112" "--exp FILE.csv" "--title TITLE"
   "-o OUT, --output OUT")
+add_help_test(study_report "${SURGE_SCRIPTS_PYTHON};${scripts}/study_report.py"
+  "--study STUDY.xml" "--convergence DIR2" "-o PAGE, --output PAGE")
 add_help_test(render_particles "${scripts}/render_particles.sh"
   "--bodies FILE" "--time T" "--field NAME" "--size WxH" "--box XMIN,ZMIN,XMAX,ZMAX"
   "--around-mk MK" "--margin M" "-o OUT.png, --output OUT.png")

@@ -32,11 +32,31 @@ std::vector<std::string> describe_case(const Study& s, const std::filesystem::pa
 // similarity (time scales with the square root of length).
 double case_tmax(const Study& s, const CaseSpec& c);
 
-// A boulder case's row of results.csv (DIR/<id>/result.json).
+// A boulder case's row of results.csv: DIR/<id>/result.json, and from its
+// floating_summary.csv the body's speed at the end and whether it was still moving.
 struct BoulderResult {
     std::string boulder, mode;
     double scale = 1, xb0_over_xb = 0, xb0 = 0, displacement = 0, displacement_over_s = 0, wall_time = 0;
+    double final_speed = 0;
+    bool still_moving = false;
+    std::string run;  // the case whose run gave the row: its own id, or a width twin's original
 };
 BoulderResult read_result(const std::filesystem::path& json);
+BoulderResult read_case_result(const std::filesystem::path& case_dir, const std::string& id);
+
+// A breaking case's X_b and t_b (breaking.json) and its run's wall time.
+struct BreakingResult {
+    double xb = 0, tb = 0, wall_time = 0;
+};
+BreakingResult read_breaking_result(const std::filesystem::path& case_dir);
+
+// The one body of a case's floating_summary.csv (surge post floating); RunError when it is
+// not exactly one well-formed row.
+struct FloatingRow {
+    double dx = 0, final_speed = 0;
+    std::string mode;
+    bool still_moving = false;
+};
+FloatingRow read_floating_row(const std::filesystem::path& csv);
 
 }  // namespace surge::campaign

@@ -6,6 +6,7 @@
 #include "surge/campaign/study.hpp"
 
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -18,7 +19,12 @@ struct CampaignOptions {
     int jobs = 0;                      // local: processes at once (0: 1); slurm: array throttle (0: none)
     bool dry_run = false;
     bool plot = true;
+    std::string part;                  // "" or kConvergencePart: the part of the study it runs
+    std::vector<std::string> sbatch;   // slurm: extra sbatch arguments (--time, --partition, ...)
 };
+
+// The hidden per-case command of a case: `campaign STUDY --case ID -o DIR [--part P]`.
+std::vector<std::string> case_command(const CampaignOptions& o, const std::string& id);
 
 enum class CaseState { Pending, Running, Done, Failed, Skipped };
 const char* state_name(CaseState s);
@@ -35,8 +41,11 @@ public:
     StatusBoard(const std::filesystem::path& outdir, std::vector<CaseStatus> cases);
     std::vector<CaseStatus>& cases() { return cases_; }
     const std::vector<CaseStatus>& cases() const { return cases_; }
-    // Sets a case's state; prints one line when it changed.
+    // Sets a case's state; prints one line when it changed, and calls the done hook when a
+    // case became Done.
     void set(std::size_t i, CaseState s, const std::string& note = "");
+    // Called after each case that becomes Done (the campaign rewrites results.csv there).
+    void on_done(std::function<void()> hook) { on_done_ = std::move(hook); }
     void print_table() const;
     std::filesystem::path log_of(std::size_t i) const;
     std::size_t count(CaseState s) const;
@@ -44,12 +53,14 @@ public:
 private:
     std::filesystem::path outdir_;
     std::vector<CaseStatus> cases_;
+    std::function<void()> on_done_;
 };
 
 // The whole campaign; returns the exit status (1 when a case failed).
 int run_campaign(const Study& s, const CampaignOptions& o);
 
-// Engines: bring every Pending case of the board to Done or Failed.
+// Engines: bring every Pending case of the board to Done or Failed, except the width twins
+// (CaseSpec::twin_of), which run_campaign settles afterwards.
 void run_local(const Study& s, const CampaignOptions& o, StatusBoard& board);
 void run_slurm(const Study& s, const CampaignOptions& o, StatusBoard& board);
 
@@ -60,5 +71,7 @@ int available_cores();
 
 // DIR/results.csv from the boulder cases done; returns the rows written.
 int write_results(const std::filesystem::path& outdir, const StatusBoard& board);
+// DIR/breaking.csv, X_b and t_b per scale from the breaking cases done; returns the rows.
+int write_breaking(const std::filesystem::path& outdir, const StatusBoard& board);
 
 }  // namespace surge::campaign

@@ -1,0 +1,409 @@
+#!/usr/bin/python3
+"""The results page of a boulder campaign (docs/campaign.md, "The results page").
+
+Usage: scripts/study_report.py DIR --study STUDY.xml -o PAGE.md [--convergence DIR2]
+
+Reads what `surge campaign` wrote in DIR (results.csv, breaking.csv) and the study file, and
+writes PAGE.md: the breaking point per scale, the displacement table and figure (one panel
+per boulder, both scales as displacement / S, as the founding paper's Figs. 3-10), the
+physical expectations of the study checked one by one with their figures, and the cost per
+case. The figure goes to PAGE's folder, under a folder named after the page (docs/study.md:
+docs/study/displacement.png). Everything but the section "Cost" is a function of the
+results alone, so a campaign rerun from a clean folder writes the same page but for its
+timings. DIR2: a campaign of the same study at a finer dp (the convergence subset).
+Exit code 2 on bad input (one line naming the file and what was expected).
+"""
+
+import argparse
+import math
+import os
+import xml.etree.ElementTree as ElementTree
+
+import matplotlib
+matplotlib.use("Agg")  # files only, no display
+import matplotlib.pyplot as plt  # noqa: E402
+
+from plot_common import InputError, read_table, run_main  # noqa: E402
+
+PROGRAM = "study_report.py"
+STOPPED_SPEED = 1e-3      # m/s, surge post floating's still-moving threshold
+FROUDE_TOLERANCE = 0.25   # displacement / S at scale S against scale 1 (issue 18)
+XB_TOLERANCE = 0.02       # X_b / S against scale 1
+CONVERGENCE_TOLERANCE = 0.20  # displacement at the finer dp against this one's
+
+
+def parse_arguments():
+    parser = argparse.ArgumentParser(
+        prog=PROGRAM, description="Write the results page of a `surge campaign` folder.",
+        epilog="See docs/campaign.md. Exit code 2 on bad input.")
+    parser.add_argument("dir", metavar="DIR", help="the campaign folder (results.csv, breaking.csv)")
+    parser.add_argument("--study", required=True, metavar="STUDY.xml", help="the study file of DIR")
+    parser.add_argument("--convergence", metavar="DIR2",
+                        help="a campaign of the same boulders at a finer dp, compared case by case")
+    parser.add_argument("-o", "--output", required=True, metavar="PAGE", help="the page to write (Markdown, ending in .md)")
+    return parser.parse_args()
+
+
+# --- inputs -------------------------------------------------------------------------------
+
+def read_study(path):
+    try:
+        root = ElementTree.parse(path).getroot()
+    except (OSError, ElementTree.ParseError) as error:
+        raise InputError(f"{path}: cannot read the study ({error})") from None
+    if root.tag != "study":
+        raise InputError(f"{path}: the root element must be <study>")
+    study = {"name": root.get("name", ""), "boulders": {}, "dp": None, "basecase": "",
+             "positions": [], "scales": [], "breaking_tmax": None, "boulder_tmax": None}
+    for e in root:
+        if e.tag == "boulder":
+            study["boulders"][e.get("name")] = {k: float(e.get(k)) for k in
+                                                ("length", "width", "height", "density", "kfric")}
+        elif e.tag == "basecase":
+            study["basecase"] = os.path.join(os.path.dirname(os.path.abspath(path)), e.get("file", ""))
+        elif e.tag == "dp":
+            study["dp"] = float(e.get("value"))
+        elif e.tag == "positions":
+            study["positions"] = [float(v) for v in (e.get("ratios") or e.get("offsets")).split()]
+        elif e.tag == "scales":
+            study["scales"] = [float(v) for v in e.get("values").split()]
+        elif e.tag == "run":
+            for key in ("breaking_tmax", "boulder_tmax"):
+                if e.get(key):
+                    study[key] = float(e.get(key))
+    if study["dp"] is None:
+        study["dp"] = base_case_dp(study["basecase"])
+    return study
+
+
+def base_case_dp(path):
+    """dp of a DualSPHysics case file (casedef/geometry/definition dp)."""
+    try:
+        definition = ElementTree.parse(path).getroot().find("casedef/geometry/definition")
+        return float(definition.get("dp"))
+    except (OSError, ElementTree.ParseError, AttributeError, TypeError, ValueError):
+        raise InputError(f"{path}: no casedef/geometry/definition dp (the study's base case)") from None
+
+
+def read_results(folder):
+    path = os.path.join(folder, "results.csv")
+    if not os.path.exists(path):
+        raise InputError(f"{path}: missing (run `surge campaign` first)")
+    table = read_table(path)
+    columns = {"boulder": table.strings("boulder"), "scale": table.numbers("scale"),
+               "ratio": table.numbers("xb0_over_xb"), "xb0": table.numbers("xb0 [m]"),
+               "d": table.numbers("displacement [m]"), "dS": table.numbers("displacement_over_S [m]"),
+               "mode": table.strings("mode"), "wall": table.numbers("wall_time [s]"),
+               "final_speed": table.numbers("final_speed [m/s]"),
+               "moving": table.strings("still_moving"), "run": table.strings("run")}
+    rows = [dict(zip(columns, values)) for values in zip(*columns.values())]
+    for row in rows:
+        row["moving"] = row["moving"] == "yes"
+        row["twin_of"] = twin_source(row)
+        row["ratio"] = round(row["ratio"], 6)
+    return rows
+
+
+def twin_source(row):
+    """The boulder whose run a row copies (2-D width twins), else None."""
+    name = row["run"].split("/")[-1].rsplit("_", 1)[0]
+    return None if name == row["boulder"] else name
+
+
+def read_breaking(folder):
+    path = os.path.join(folder, "breaking.csv")
+    if not os.path.exists(path):
+        raise InputError(f"{path}: missing (run `surge campaign` first)")
+    table = read_table(path)
+    return {s: {"xb": x, "tb": t, "wall": w} for s, x, t, w in
+            zip(table.numbers("scale"), table.numbers("xb [m]"), table.numbers("tb [s]"),
+                table.numbers("wall_time [s]"))}
+
+
+# --- formatting ---------------------------------------------------------------------------
+
+def mm(metres):
+    return f"{metres * 1000:.1f}"
+
+
+def pct(value):
+    return f"{value * 100:+.1f} %"
+
+
+def scale_label(scale):
+    return f"{scale:g}"
+
+
+def verdict(holds):
+    return "**holds**" if holds else "**does not hold**"
+
+
+def find(rows, boulder, scale, ratio):
+    for row in rows:
+        if row["boulder"] == boulder and row["scale"] == scale and abs(row["ratio"] - ratio) < 1e-6:
+            return row
+    return None
+
+
+# --- the physical expectations, one function each: (holds or None when not measurable, lines)
+
+def check_stopped(rows):
+    moving = [r for r in rows if r["moving"]]
+    lines = [f"- {r['boulder']} at X_B0/X_b = {r['ratio']:g}, scale {scale_label(r['scale'])}: still "
+             f"moving at the end ({r['final_speed'] * 1000:.2f} mm/s): its displacement is not final"
+             for r in moving]
+    if not rows:
+        return None, ["- no boulder case done yet"]
+    lines.insert(0, f"- {len(rows) - len(moving)} of {len(rows)} boulders had stopped "
+                 f"(speed < {STOPPED_SPEED * 1000:g} mm/s at the last output)")
+    return not moving, lines
+
+
+def check_heavier_moves_less(rows, light="B111", heavy="B211"):
+    pairs = []
+    for r in rows:
+        if r["boulder"] == heavy:
+            other = find(rows, light, r["scale"], r["ratio"])
+            if other:
+                pairs.append((r["scale"], r["ratio"], abs(other["dS"]), abs(r["dS"])))
+    if not pairs:
+        return None, [f"- no position with both {light} and {heavy} done yet"]
+    lines = [f"- scale {scale_label(s)}, X_B0/X_b = {x:g}: {light} {mm(a)} mm, {heavy} {mm(b)} mm"
+             + ("" if b < a else "  ← not less") for s, x, a, b in sorted(pairs)]
+    held = sum(b < a for _, _, a, b in pairs)
+    lines.insert(0, f"- {heavy} moved less than {light} at {held} of {len(pairs)} positions "
+                 "(distances |displacement| / S compared within each scale)")
+    return held == len(pairs), lines
+
+
+def check_decrease_past_breaking(rows, boulders=("B111", "B112"), at=1.0, past=1.05):
+    lines, results = [], []
+    scales = sorted({r["scale"] for r in rows})
+    for b in boulders:
+        for s in scales:
+            r0, r1 = find(rows, b, s, at), find(rows, b, s, past)
+            if not (r0 and r1):
+                continue
+            results.append(r1["d"] < r0["d"])
+            lines.append(f"- {b}, scale {scale_label(s)}: {mm(r0['dS'])} mm at {at:g}, "
+                         f"{mm(r1['dS'])} mm at {past:g} (displacement / S)"
+                         + ("" if results[-1] else "  ← does not decrease"))
+    if not results:
+        return None, [f"- no boulder with both X_B0/X_b = {at:g} and {past:g} done yet"]
+    return all(results), lines
+
+
+def check_froude(rows):
+    lines, results = [], []
+    for r in sorted(rows, key=lambda r: (r["boulder"], r["ratio"], r["scale"])):
+        if r["scale"] == 1:
+            continue
+        base = find(rows, r["boulder"], 1.0, r["ratio"])
+        if not base:
+            continue
+        sliding = r["mode"] == "sliding" and base["mode"] == "sliding"
+        if base["dS"] != 0:
+            error = (r["dS"] - base["dS"]) / abs(base["dS"])
+            text = pct(error)
+        else:
+            error, text = math.inf, "scale 1 did not move"
+        counted = sliding and math.isfinite(error)
+        if counted:
+            results.append(abs(error) <= FROUDE_TOLERANCE)
+        note = "" if counted else f"  (not counted: {base['mode']} / {r['mode']})"
+        if counted and not results[-1]:
+            note = "  ← outside 25 %"
+        lines.append(f"- {r['boulder']} at {r['ratio']:g}, scale {scale_label(r['scale'])}: "
+                     f"{mm(r['dS'])} mm against {mm(base['dS'])} mm at scale 1, {text}{note}")
+    if not lines:
+        return None, ["- no position done at scale 1 and at another scale yet"]
+    held = sum(results)
+    lines.insert(0, f"- {held} of {len(results)} pairs that slide at both scales within "
+                 f"{FROUDE_TOLERANCE * 100:.0f} % (displacement / S)")
+    return (held == len(results)) if results else None, lines
+
+
+def check_breaking_similarity(breaking):
+    if 1.0 not in breaking or len(breaking) < 2:
+        return None, ["- X_b is not known at scale 1 and at another scale yet"]
+    lines, results = [], []
+    for s, b in sorted(breaking.items()):
+        if s == 1.0:
+            continue
+        error = (b["xb"] / s - breaking[1.0]["xb"]) / breaking[1.0]["xb"]
+        results.append(abs(error) <= XB_TOLERANCE)
+        lines.append(f"- scale {scale_label(s)}: X_b / S = {b['xb'] / s:.4f} m against "
+                     f"{breaking[1.0]['xb']:.4f} m, {pct(error)}")
+    return all(results), lines
+
+
+def check_convergence(rows, fine_rows):
+    lines, results = [], []
+    for f in sorted(fine_rows, key=lambda r: (r["boulder"], r["scale"], r["ratio"])):
+        c = find(rows, f["boulder"], f["scale"], f["ratio"])
+        if not c:
+            continue
+        if f["d"] != 0:
+            error = (c["d"] - f["d"]) / abs(f["d"])
+            results.append(abs(error) <= CONVERGENCE_TOLERANCE)
+            text = pct(error) + ("" if results[-1] else "  ← outside 20 %")
+        else:
+            text = "the finer run did not move"
+        lines.append(f"- {f['boulder']} at {f['ratio']:g}, scale {scale_label(f['scale'])}: "
+                     f"{mm(c['d'])} mm here, {mm(f['d'])} mm at the finer dp: {text}")
+    if not results:
+        return None, ["- no case done in both campaigns yet"]
+    return all(results), lines
+
+
+# --- the figure ---------------------------------------------------------------------------
+
+def figure(rows, study, path):
+    boulders = list(study["boulders"]) or sorted({r["boulder"] for r in rows})
+    scales = sorted({r["scale"] for r in rows})
+    columns = 2 if len(boulders) > 1 else 1
+    lines = math.ceil(len(boulders) / columns)
+    fig, axes = plt.subplots(lines, columns, figsize=(5 * columns, 3.6 * lines), squeeze=False,
+                             sharex=True)
+    markers, colours = ["o", "s", "^", "D"], ["tab:blue", "tab:red", "tab:green", "tab:purple"]
+    for k, boulder in enumerate(boulders):
+        ax = axes[k // columns][k % columns]
+        for j, s in enumerate(scales):
+            points = sorted((r["ratio"], r["dS"] * 1000, r["moving"]) for r in rows
+                            if r["boulder"] == boulder and r["scale"] == s)
+            if not points:
+                continue
+            ax.plot([p[0] for p in points], [p[1] for p in points], color=colours[j % 4],
+                    marker=markers[j % 4], label=f"scale {scale_label(s)}")
+            moving = [p for p in points if p[2]]
+            if moving:  # hollow ring: still moving at the end, not a final displacement
+                ax.plot([p[0] for p in moving], [p[1] for p in moving], linestyle="none",
+                        marker="o", markersize=13, markerfacecolor="none", color="black")
+        ax.set_title(boulder)
+        ax.axvline(1.0, color="grey", linewidth=0.8, linestyle=":")
+        ax.grid(True, alpha=0.3)
+        ax.set_ylabel("displacement / S [mm]")
+        ax.legend(fontsize="small")
+    for ax in axes[-1]:
+        ax.set_xlabel("X_B0 / X_b [-]")
+    for k in range(len(boulders), lines * columns):
+        axes[k // columns][k % columns].set_visible(False)
+    fig.tight_layout()
+    fig.savefig(path, dpi=120, metadata={"Software": None})
+    plt.close(fig)
+
+
+# --- the page -----------------------------------------------------------------------------
+
+def expected_cases(study):
+    return len(study["boulders"]) * len(study["positions"]) * len(study["scales"])
+
+
+def page(study, study_path, out_path, rows, breaking, fine_rows, fine_breaking, figure_link):
+    here = os.path.dirname(os.path.abspath(out_path))
+    study_rel = os.path.relpath(os.path.abspath(study_path), here)
+    base_rel = os.path.relpath(study["basecase"], here)
+    dp = f"{study['dp'] * 1000:g} mm"
+    p = [f"# Results of the study `{study['name']}`", "",
+         f"Written by `surge campaign {os.path.basename(study_path)}` from the campaign's results.csv "
+         f"and breaking.csv ([`{study_rel}`]({study_rel}); docs/campaign.md): rerunning the campaign "
+         "writes this page again. Do not edit it by hand.", "",
+         f"- base case [`{os.path.basename(base_rel)}`]({base_rel}), dp {dp} at scale 1 (× S at scale S)",
+         f"- boulders {', '.join(study['boulders'])}; X_B0/X_b = "
+         f"{', '.join(f'{x:g}' for x in study['positions'])}; scales "
+         f"{', '.join(scale_label(s) for s in study['scales'])}",
+         f"- {len(rows)} of {expected_cases(study)} boulder cases done"
+         + ("" if len(rows) == expected_cases(study) else ": the tables below hold those done"), ""]
+    twins = sorted({(r["boulder"], r["twin_of"]) for r in rows if r["twin_of"]})
+    for b, t in twins:
+        p.append(f"- {b} differs from {t} only in its width: in 2-D (per metre of width) it is the "
+                 f"same case, so its rows are {t}'s runs (not run again).")
+    if twins:
+        p.append("")
+
+    p += ["## Breaking point", "", "| scale | X_b [m] | X_b / S [m] | t_b [s] | t_b / √S [s] |",
+          "|---|---|---|---|---|"]
+    for s, b in sorted(breaking.items()):
+        p.append(f"| {scale_label(s)} | {b['xb']:.4f} | {b['xb'] / s:.4f} | {b['tb']:.3f} | "
+                 f"{b['tb'] / math.sqrt(s):.3f} |")
+    p.append("")
+
+    p += ["## Displacement", "",
+          f"![displacement / S against X_B0 / X_b, one panel per boulder]({figure_link})", "",
+          "Shoreward displacement of the boulder's centre from its start to the end of the run, "
+          "divided by the scale S (Froude similarity: lengths scale with S). A ring marks a "
+          "boulder still moving at the end.", ""]
+    scales = sorted({r["scale"] for r in rows})
+    head = "| boulder | X_B0/X_b | " + " | ".join(
+        f"scale {scale_label(s)}: displacement / S [mm], mode" for s in scales) + " |"
+    p += [head, "|---|---|" + "---|" * len(scales)]
+    for b in study["boulders"]:
+        for x in sorted({r["ratio"] for r in rows if r["boulder"] == b}):
+            cells = []
+            for s in scales:
+                r = find(rows, b, s, x)
+                cells.append("–" if not r else f"{mm(r['dS'])}, {r['mode']}"
+                             + (", moving" if r["moving"] else ""))
+            p.append(f"| {b} | {x:g} | " + " | ".join(cells) + " |")
+    p.append("")
+
+    runs = [r for r in rows if not r["twin_of"]]  # a width twin's rows repeat its original's
+    checks = [
+        ("Every boulder has stopped at the displacement reported, or is flagged", check_stopped(runs)),
+        ("B211 (twice B111's mass and friction area, the same frontal area) moves less than B111",
+         check_heavier_moves_less(rows)),
+        ("Past X_b (X_B0/X_b = 1.0 → 1.05) B111 and B112 move less", check_decrease_past_breaking(rows)),
+        ("Froude similarity: displacement / S within 25 % of scale 1 for the boulders that slide",
+         check_froude(runs)),
+        ("X_b / S within 2 % of scale 1", check_breaking_similarity(breaking)),
+    ]
+    if fine_rows is not None:
+        checks.append(("Convergence: the finer dp within 20 %", check_convergence(rows, fine_rows)))
+    p += ["## Physical expectations", ""]
+    if twins:
+        p += ["Counted over the runs: a width twin's rows, copies of its original's, are left out.", ""]
+    for title, (holds, lines) in checks:
+        p.append(f"### {title}: " + ("not measurable yet" if holds is None else verdict(holds)))
+        p += [""] + lines + [""]
+    if fine_breaking:
+        p.append("Breaking point of the finer campaign: " + ", ".join(
+            f"scale {scale_label(s)} X_b = {b['xb']:.4f} m" for s, b in sorted(fine_breaking.items())))
+        p.append("")
+
+    total = sum(r["wall"] for r in runs) + sum(b["wall"] for b in breaking.values())
+    p += ["## Cost", "", "Timings: the only part of this page that a rerun does not reproduce.", "",
+          f"- {len(breaking)} breaking cases and {len(runs)} boulder runs, {total / 3600:.2f} h of "
+          "run wall time in all (the threads of each run as the campaign gave them)", "",
+          "| case | wall time [s] |", "|---|---|"]
+    for s, b in sorted(breaking.items()):
+        p.append(f"| scale_{scale_label(s)}/breaking | {b['wall']:.0f} |")
+    for r in sorted(runs, key=lambda r: (r["scale"], r["boulder"], r["ratio"])):
+        p.append(f"| {r['run']} | {r['wall']:.0f} |")
+    p.append("")
+    return "\n".join(p)
+
+
+def main():
+    args = parse_arguments()
+    if not args.output.endswith(".md"):
+        raise InputError(f"-o {args.output}: expected a Markdown page ending in .md")
+    study = read_study(args.study)
+    rows, breaking = read_results(args.dir), read_breaking(args.dir)
+    fine_rows = fine_breaking = None
+    if args.convergence:
+        fine_rows, fine_breaking = read_results(args.convergence), read_breaking(args.convergence)
+    stem = os.path.splitext(os.path.basename(args.output))[0]
+    figures = os.path.join(os.path.dirname(os.path.abspath(args.output)), stem)
+    os.makedirs(figures, exist_ok=True)
+    figure(rows, study, os.path.join(figures, "displacement.png"))
+    text = page(study, args.study, args.output, rows, breaking, fine_rows, fine_breaking,
+                f"{stem}/displacement.png")
+    temporary = args.output + ".tmp"
+    with open(temporary, "w", encoding="utf-8") as out:
+        out.write(text)
+    os.replace(temporary, args.output)  # a reader never sees half a page
+    print(f"wrote {args.output} and {os.path.join(figures, 'displacement.png')}")
+
+
+if __name__ == "__main__":
+    run_main(main, PROGRAM)
