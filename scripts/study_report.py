@@ -54,7 +54,8 @@ def read_study(path):
     if root.tag != "study":
         raise InputError(f"{path}: the root element must be <study>")
     study = {"name": root.get("name", ""), "boulders": {}, "dp": None, "basecase": "",
-             "positions": [], "scales": [], "breaking_tmax": None, "boulder_tmax": None}
+             "positions": [], "scales": [], "breaking_tmax": None, "boulder_tmax": None,
+             "convergence": None, "ratios": True}
     for e in root:
         if e.tag == "boulder":
             study["boulders"][e.get("name")] = {k: float(e.get(k)) for k in
@@ -65,8 +66,13 @@ def read_study(path):
             study["dp"] = float(e.get("value"))
         elif e.tag == "positions":
             study["positions"] = [float(v) for v in (e.get("ratios") or e.get("offsets")).split()]
+            study["ratios"] = e.get("ratios") is not None
         elif e.tag == "scales":
             study["scales"] = [float(v) for v in e.get("values").split()]
+        elif e.tag == "convergence":
+            study["convergence"] = {k: e.get(k, "") for k in ("basecase", "boulders", "positions", "scales", "dp")}
+            base = os.path.join(os.path.dirname(os.path.abspath(path)), study["convergence"]["basecase"])
+            study["convergence"]["dp"] = float(e.get("dp") or base_case_dp(base))
         elif e.tag == "run":
             for key in ("breaking_tmax", "boulder_tmax"):
                 if e.get(key):
@@ -279,11 +285,21 @@ def figure(rows, study, path):
             if moving:  # hollow ring: still moving at the end, not a final displacement
                 ax.plot([p[0] for p in moving], [p[1] for p in moving], linestyle="none",
                         marker="o", markersize=13, markerfacecolor="none", color="black")
+        if not any(r["boulder"] == boulder for r in rows):
+            ax.text(0.5, 0.5, "no case done yet", transform=ax.transAxes, ha="center", va="center",
+                    color="grey")
         ax.set_title(boulder)
+        ratios = [r["ratio"] for r in rows] + list(study["positions"] if study["ratios"] else [])
+        if ratios:
+            span = max(ratios) - min(ratios) or 0.1
+            ax.set_xlim(min(ratios) - 0.1 * span, max(ratios) + 0.1 * span)
+        values = [r["dS"] * 1000 for r in rows if r["boulder"] == boulder]
+        ax.set_ylim(min([0.0] + values) * 1.1, max([1.0] + values) * 1.1)  # from zero: no magnified gaps
         ax.axvline(1.0, color="grey", linewidth=0.8, linestyle=":")
         ax.grid(True, alpha=0.3)
         ax.set_ylabel("displacement / S [mm]")
-        ax.legend(fontsize="small")
+        if ax.get_legend_handles_labels()[0]:
+            ax.legend(fontsize="small")
     for ax in axes[-1]:
         ax.set_xlabel("X_B0 / X_b [-]")
     for k in range(len(boulders), lines * columns):
@@ -314,6 +330,11 @@ def page(study, study_path, out_path, rows, breaking, fine_rows, fine_breaking, 
          f"{', '.join(scale_label(s) for s in study['scales'])}",
          f"- {len(rows)} of {expected_cases(study)} boulder cases done"
          + ("" if len(rows) == expected_cases(study) else ": the tables below hold those done"), ""]
+    if study["convergence"]:
+        c = study["convergence"]
+        p.insert(len(p) - 1, f"- convergence subset: {', '.join(c['boulders'].split())} at X_B0/X_b = "
+                 f"{', '.join(c['positions'].split())}, scale {', '.join(c['scales'].split())}, on "
+                 f"`{os.path.basename(c['basecase'])}` at dp {c['dp'] * 1000:g} mm")
     twins = sorted({(r["boulder"], r["twin_of"]) for r in rows if r["twin_of"]})
     for b, t in twins:
         p.append(f"- {b} differs from {t} only in its width: in 2-D (per metre of width) it is the "
@@ -359,6 +380,9 @@ def page(study, study_path, out_path, rows, breaking, fine_rows, fine_breaking, 
     ]
     if fine_rows is not None:
         checks.append(("Convergence: the finer dp within 20 %", check_convergence(rows, fine_rows)))
+    elif study["convergence"]:
+        checks.append(("Convergence: the finer dp within 20 %",
+                       (None, ["- the convergence campaign (DIR/convergence) has no case done yet"])))
     p += ["## Physical expectations", ""]
     if twins:
         p += ["Counted over the runs: a width twin's rows, copies of its original's, are left out.", ""]

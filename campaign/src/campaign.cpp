@@ -188,15 +188,18 @@ long run_part(const Study& s, const CampaignOptions& o) {
     }
     fs::create_directories(o.outdir);
     board.print_table();
-    // The tables grow as cases finish, so a long campaign shows what it has so far.
-    board.on_done([&] {
+    // The tables grow as cases finish (from those already done at the start), so a long
+    // campaign shows what it has so far.
+    const auto write_tables = [&] {
         try {
             write_results(o.outdir, board);
             write_breaking(o.outdir, board);
         } catch (const std::exception& e) {
             std::cerr << "campaign: warning: " << e.what() << "\n";
         }
-    });
+    };
+    write_tables();
+    board.on_done(write_tables);
     if (o.engine == "local") run_local(s, o, board);
     else run_slurm(s, o, board);
     resolve_twins(s, o, board);

@@ -217,9 +217,20 @@ TEST(CampaignStudy, WarnsOfBouldersDifferingOnlyInWidthIn2D) {
 }
 
 TEST(CampaignStudy, ExampleStudiesRead) {
-    for (const char* f : {"founding2d.xml", "founding3d.xml", "coarse.xml"}) {
+    for (const char* f : {"founding2d.xml", "founding2d_dp2.5.xml", "founding3d.xml", "coarse.xml"}) {
         const auto s = read_study(surge::test::source_dir() / "examples" / "study" / f);
         EXPECT_FALSE(s.boulders.empty()) << f;
         EXPECT_EQ(s.scales, (std::vector<double>{1, 20})) << f;
     }
+    // The study of docs/study.md: its page, B121 as B111's twin, the convergence subset at the
+    // study's own dp 1.25 mm.
+    const auto s = read_study(surge::test::source_dir() / "examples" / "study" / "founding2d_dp2.5.xml");
+    EXPECT_EQ(s.report_page, (surge::test::source_dir() / "docs" / "study.md").lexically_normal());
+    ASSERT_EQ(s.boulders.size(), 4u);
+    EXPECT_EQ(s.boulders[3].name, "B121");
+    EXPECT_EQ(s.boulders[3].width_twin_of, 0);
+    ASSERT_TRUE(s.convergence);
+    EXPECT_EQ(s.convergence->basecase.filename(), "flume2d.xml");
+    EXPECT_EQ(s.convergence->boulders.size(), 2u);
+    EXPECT_EQ(s.settle_tmax, 10);
 }
