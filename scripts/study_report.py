@@ -1,11 +1,12 @@
 #!/usr/bin/python3
 """The results page of a boulder campaign (docs/campaign.md, "The results page").
 
-Usage: scripts/study_report.py DIR --study STUDY.xml -o PAGE.md [--convergence DIR2]
+Usage: scripts/study_report.py DIR --study STUDY.xml -o PAGE [--convergence DIR2]
 
 Reads what `surge campaign` wrote in DIR (results.csv, breaking.csv) and the study file, and
-writes PAGE.md: the breaking point per scale, the displacement table and figure (one panel
-per boulder, both scales as displacement / S, as the founding paper's Figs. 3-10), the
+writes PAGE (Markdown, a name ending in .md): the breaking point per scale, the displacement
+table and figure (one panel per boulder, both scales as displacement / S, as the founding
+paper's Figs. 3-10), the
 physical expectations of the study checked one by one with their figures, and the cost per
 case. The figure goes to PAGE's folder, under a folder named after the page (docs/study.md:
 docs/study/displacement.png). Everything but the section "Cost" is a function of the

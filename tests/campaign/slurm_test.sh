@@ -111,9 +111,9 @@ timeout 240 "$surge" campaign "$tmp/study.xml" --engine slurm -o "$out" --no-plo
 cat "$tmp/campaign.out"
 
 grep -q -- "--dependency=afterok:[0-9]*_1 " "$tmp/campaign.out" || fail "scale 20's boulder array does not wait on breaking task 1"
-expected="boulder,scale,xb0_over_xb,xb0 [m],displacement [m],displacement_over_S [m],mode,wall_time [s]
-B111,1,1,2,0.05,0.05,sliding,1.5
-B111,20,1,40,0.05,0.0025,sliding,1.5"
+expected="boulder,scale,xb0_over_xb,xb0 [m],displacement [m],displacement_over_S [m],mode,wall_time [s],final_speed [m/s],still_moving,run
+B111,1,1,2,0.05,0.05,sliding,1.5,0,no,scale_1/B111_r1
+B111,20,1,40,0.05,0.0025,sliding,1.5,0,no,scale_20/B111_r1"
 [ "$(cat "$out/results.csv")" = "$expected" ] || fail "results.csv is
 $(cat "$out/results.csv")
 expected
