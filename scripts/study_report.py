@@ -16,6 +16,7 @@ Exit code 2 on bad input (one line naming the file and what was expected).
 """
 
 import argparse
+import csv
 import math
 import os
 import xml.etree.ElementTree as ElementTree
@@ -117,6 +118,33 @@ def twin_source(row):
     return None if name == row["boulder"] else name
 
 
+def moved_before_wave(folder, rows, breaking, study):
+    """Each run's largest distance of the boulder's centre from its start before the wave can
+    have reached it (t < t_b - 0.5 sqrt(S): the crest is then ~0.4 m before X_b and the
+    solitary wave's front, eta > 5 % of H some 0.18 m ahead of it, still short of the
+    positions studied), from the case's floating.csv; None where there is none."""
+    for row in rows:
+        row["early"] = None
+        b = breaking.get(row["scale"])
+        path = os.path.join(folder, row["run"], "case", "out", "floating.csv")
+        if b is None or not os.path.exists(path):
+            continue
+        limit = b["tb"] - 0.5 * math.sqrt(row["scale"])
+        with open(path, newline="") as f:
+            reader = csv.DictReader(f)
+            start, early, at = None, 0.0, 0.0
+            for r in reader:
+                t, x, z = float(r["time [s]"]), float(r["cx [m]"]), float(r["cz [m]"])
+                if t >= limit:
+                    break
+                start = start or (x, z)
+                d = math.hypot(x - start[0], z - start[1])
+                if d > early:
+                    early, at = d, t
+        row["early"], row["early_t"] = early, at
+        row["dp"] = study["dp"] * row["scale"]
+
+
 def read_breaking(folder):
     path = os.path.join(folder, "breaking.csv")
     if not os.path.exists(path):
@@ -164,6 +192,19 @@ def check_stopped(rows):
     lines.insert(0, f"- {len(rows) - len(moving)} of {len(rows)} boulders had stopped "
                  f"(speed < {STOPPED_SPEED * 1000:g} mm/s at the last output)")
     return not moving, lines
+
+
+def check_still_before_wave(rows):
+    measured = [r for r in rows if r.get("early") is not None]
+    if not measured:
+        return None, ["- no floating.csv of a run found"]
+    moved = [r for r in measured if r["early"] > 0.5 * r["dp"]]
+    lines = [f"- {len(measured) - len(moved)} of {len(measured)} boulders moved less than 0.5 dp before the "
+             "wave reached them (t < t_b − 0.5 √S)"]
+    lines += [f"- {r['boulder']} at X_B0/X_b = {r['ratio']:g}, scale {scale_label(r['scale'])}: moved "
+              f"{mm(r['early'] / r['scale'])} mm / S by t / √S = {r['early_t'] / math.sqrt(r['scale']):.2f} s, in "
+              "still water: its displacement is not the wave's alone" for r in moved]
+    return not moved, lines
 
 
 def check_heavier_moves_less(rows, light="B111", heavy="B211"):
@@ -364,14 +405,16 @@ def page(study, study_path, out_path, rows, breaking, fine_rows, fine_breaking, 
             cells = []
             for s in scales:
                 r = find(rows, b, s, x)
+                early = r and r.get("early") is not None and r["early"] > 0.5 * r["dp"]
                 cells.append("–" if not r else f"{mm(r['dS'])}, {r['mode']}"
-                             + (", moving" if r["moving"] else ""))
+                             + (", moving" if r["moving"] else "") + (", moved before the wave" if early else ""))
             p.append(f"| {b} | {x:g} | " + " | ".join(cells) + " |")
     p.append("")
 
     runs = [r for r in rows if not r["twin_of"]]  # a width twin's rows repeat its original's
     checks = [
         ("Every boulder has stopped at the displacement reported, or is flagged", check_stopped(runs)),
+        ("No boulder moved before the wave reached it", check_still_before_wave(runs)),
         ("B211 (twice B111's mass and friction area, the same frontal area) moves less than B111",
          check_heavier_moves_less(rows)),
         ("Past X_b (X_B0/X_b = 1.0 → 1.05) B111 and B112 move less", check_decrease_past_breaking(rows)),
@@ -414,6 +457,7 @@ def main():
         raise InputError(f"-o {args.output}: expected a Markdown page ending in .md")
     study = read_study(args.study)
     rows, breaking = read_results(args.dir), read_breaking(args.dir)
+    moved_before_wave(args.dir, rows, breaking, study)
     fine_rows = fine_breaking = None
     if args.convergence:
         fine_rows, fine_breaking = read_results(args.convergence), read_breaking(args.convergence)

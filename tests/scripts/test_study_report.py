@@ -105,7 +105,25 @@ class StudyReport(unittest.TestCase):
         self.assertIn("X_b / S within 2 % of scale 1: **holds**", page)
         self.assertIn("- scale 20: X_b / S = 2.1151 m against 2.1215 m, -0.3 %", page)
         self.assertNotIn("Convergence", page)
+        self.assertIn("### No boulder moved before the wave reached it: not measurable yet", page)
         self.assertTrue(os.path.getsize(os.path.join(self.root, "docs", "study", "displacement.png")) > 10000)
+
+    def test_a_boulder_moved_by_still_water_is_flagged(self):
+        # B111 at 1.0, scale 1 creeps 5 mm at t = 0.5 s, long before t_b - 0.5 = 1.77 s; B112
+        # moves only at 2.0 s (the wave). The other runs have no floating.csv: not counted.
+        for run, moves_at in (("scale_1/B111_r1.0", 0.5), ("scale_1/B112_r1.0", 2.0)):
+            out = os.path.join(self.dir, run, "case", "out")
+            os.makedirs(out)
+            lines = ["time [s],cx [m],cz [m]"]
+            for k in range(31):
+                t = 0.1 * k
+                lines.append(f"{t:.1f},{2.1 + (0.005 if t >= moves_at else 0.0)},0.045")
+            write(os.path.join(out, "floating.csv"), "\n".join(lines) + "\n")
+        page = self.report()
+        self.assertIn("### No boulder moved before the wave reached it: **does not hold**", page)
+        self.assertIn("- 1 of 2 boulders moved less than 0.5 dp before the wave reached them", page)
+        self.assertIn("- B111 at X_B0/X_b = 1, scale 1: moved 5.0 mm / S by t / √S = 0.50 s, in still water", page)
+        self.assertIn("| B111 | 1 | 100.0, sliding, moved before the wave | 110.0, sliding |", page)
 
     def test_the_page_is_the_same_but_for_its_timings(self):
         first = self.report()
