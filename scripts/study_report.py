@@ -3,14 +3,14 @@
 
 Usage: scripts/study_report.py DIR --study STUDY.xml -o PAGE [--convergence DIR2]
 
-Reads what `surge campaign` wrote in DIR (results.csv, breaking.csv) and the study file, and
-writes PAGE (Markdown, a name ending in .md): the breaking point per scale, the displacement
-table and figure (one panel per boulder, both scales as displacement / S, as the founding
-paper's Figs. 3-10), the
-physical expectations of the study checked one by one with their figures, and the cost per
-case. The figure goes to PAGE's folder, under a folder named after the page (docs/study.md:
-docs/study/displacement.png). Everything but the section "Cost" is a function of the
-results alone, so a campaign rerun from a clean folder writes the same page but for its
+Reads what `surge campaign` wrote in DIR (results.csv, breaking.csv, each run's
+case/out/floating.csv) and the study file, and writes PAGE (Markdown, a name ending in .md):
+the breaking point per scale, the displacement table and figure (one panel per boulder, both
+scales as displacement / S, as the founding paper's Figs. 3-10), the physical expectations
+of the study checked one by one with their figures, and the cost per case. The figure goes
+to PAGE's folder, under a folder named after the page (docs/study.md:
+docs/study/displacement.png). Everything but the section "Cost" is a function of those
+inputs alone, so a campaign rerun from a clean folder writes the same page but for its
 timings. DIR2: a campaign of the same study at a finer dp (the convergence subset).
 Exit code 2 on bad input (one line naming the file and what was expected).
 """
@@ -19,6 +19,7 @@ import argparse
 import csv
 import math
 import os
+import tempfile
 import xml.etree.ElementTree as ElementTree
 
 import matplotlib
@@ -59,29 +60,38 @@ def read_study(path):
              "positions": [], "scales": [], "breaking_tmax": None, "boulder_tmax": None,
              "convergence": None, "ratios": True}
     for e in root:
-        if e.tag == "boulder":
-            study["boulders"][e.get("name")] = {k: float(e.get(k)) for k in
-                                                ("length", "width", "height", "density", "kfric")}
-        elif e.tag == "basecase":
-            study["basecase"] = os.path.join(os.path.dirname(os.path.abspath(path)), e.get("file", ""))
-        elif e.tag == "dp":
-            study["dp"] = float(e.get("value"))
-        elif e.tag == "positions":
-            study["positions"] = [float(v) for v in (e.get("ratios") or e.get("offsets")).split()]
-            study["ratios"] = e.get("ratios") is not None
-        elif e.tag == "scales":
-            study["scales"] = [float(v) for v in e.get("values").split()]
-        elif e.tag == "convergence":
-            study["convergence"] = {k: e.get(k, "") for k in ("basecase", "boulders", "positions", "scales", "dp")}
-            base = os.path.join(os.path.dirname(os.path.abspath(path)), study["convergence"]["basecase"])
-            study["convergence"]["dp"] = float(e.get("dp") or base_case_dp(base))
-        elif e.tag == "run":
-            for key in ("breaking_tmax", "boulder_tmax"):
-                if e.get(key):
-                    study[key] = float(e.get(key))
+        try:
+            read_element(study, e, path)
+        except (TypeError, ValueError, AttributeError):
+            raise InputError(f"{path}: <{e.tag}>: an attribute is missing or not a number "
+                             "(`surge campaign` checks the study file: run it first)") from None
     if study["dp"] is None:
         study["dp"] = base_case_dp(study["basecase"])
     return study
+
+
+def read_element(study, e, path):
+    """One element of the study file into study (what the page needs of it)."""
+    if e.tag == "boulder":
+        study["boulders"][e.get("name")] = {k: float(e.get(k)) for k in
+                                            ("length", "width", "height", "density", "kfric")}
+    elif e.tag == "basecase":
+        study["basecase"] = os.path.join(os.path.dirname(os.path.abspath(path)), e.get("file", ""))
+    elif e.tag == "dp":
+        study["dp"] = float(e.get("value"))
+    elif e.tag == "positions":
+        study["positions"] = [float(v) for v in (e.get("ratios") or e.get("offsets")).split()]
+        study["ratios"] = e.get("ratios") is not None
+    elif e.tag == "scales":
+        study["scales"] = [float(v) for v in e.get("values").split()]
+    elif e.tag == "convergence":
+        study["convergence"] = {k: e.get(k, "") for k in ("basecase", "boulders", "positions", "scales", "dp")}
+        base = os.path.join(os.path.dirname(os.path.abspath(path)), study["convergence"]["basecase"])
+        study["convergence"]["dp"] = float(e.get("dp") or base_case_dp(base))
+    elif e.tag == "run":
+        for key in ("breaking_tmax", "boulder_tmax"):
+            if e.get(key):
+                study[key] = float(e.get(key))
 
 
 def base_case_dp(path):
@@ -109,7 +119,26 @@ def read_results(folder):
         row["moving"] = row["moving"] == "yes"
         row["twin_of"] = twin_source(row)
         row["ratio"] = round(row["ratio"], 6)
+        row["key"] = position_key(row, path)
     return rows
+
+
+def position_key(row, path):
+    """The study position of a row, from its run's folder name (B111_r0.95: the ratio 0.95,
+    B111_o0.1: the offset 0.1 m): the same at every scale and in the convergence campaign,
+    which X_B0/X_b is not with offsets."""
+    tail = row["run"].rsplit("_", 1)[-1]
+    try:
+        return round(float(tail[1:]), 9)
+    except ValueError:
+        raise InputError(f"{path}: run '{row['run']}' does not end in _r<ratio> or _o<offset>") from None
+
+
+POSITIONS = {"ratios": True}  # set from the study by main()
+
+
+def where(key):
+    return f"X_B0/X_b = {key:g}" if POSITIONS["ratios"] else f"X_B0 = X_b {key:+g} m × S"
 
 
 def twin_source(row):
@@ -133,8 +162,12 @@ def moved_before_wave(folder, rows, breaking, study):
         with open(path, newline="") as f:
             reader = csv.DictReader(f)
             start, early, at = None, 0.0, 0.0
-            for r in reader:
-                t, x, z = float(r["time [s]"]), float(r["cx [m]"]), float(r["cz [m]"])
+            for line, r in enumerate(reader, start=2):
+                try:
+                    t, x, z = (float(r[c]) for c in ("time [s]", "cx [m]", "cz [m]"))
+                except (KeyError, TypeError, ValueError):
+                    raise InputError(f"{path}:{line}: expected numbers in columns 'time [s]', 'cx [m]' "
+                                     "and 'cz [m]' (a floating.csv of `surge run`)") from None
                 if t >= limit:
                     break
                 start = start or (x, z)
@@ -173,9 +206,9 @@ def verdict(holds):
     return "**holds**" if holds else "**does not hold**"
 
 
-def find(rows, boulder, scale, ratio):
+def find(rows, boulder, scale, key):
     for row in rows:
-        if row["boulder"] == boulder and row["scale"] == scale and abs(row["ratio"] - ratio) < 1e-6:
+        if row["boulder"] == boulder and row["scale"] == scale and abs(row["key"] - key) < 1e-9:
             return row
     return None
 
@@ -184,7 +217,7 @@ def find(rows, boulder, scale, ratio):
 
 def check_stopped(rows):
     moving = [r for r in rows if r["moving"]]
-    lines = [f"- {r['boulder']} at X_B0/X_b = {r['ratio']:g}, scale {scale_label(r['scale'])}: still "
+    lines = [f"- {r['boulder']} at {where(r['key'])}, scale {scale_label(r['scale'])}: still "
              f"moving at the end ({r['final_speed'] * 1000:.2f} mm/s): its displacement is not final"
              for r in moving]
     if not rows:
@@ -201,7 +234,7 @@ def check_still_before_wave(rows):
     moved = [r for r in measured if r["early"] > 0.5 * r["dp"]]
     lines = [f"- {len(measured) - len(moved)} of {len(measured)} boulders moved less than 0.5 dp before the "
              "wave reached them (t < t_b − 0.5 √S)"]
-    lines += [f"- {r['boulder']} at X_B0/X_b = {r['ratio']:g}, scale {scale_label(r['scale'])}: moved "
+    lines += [f"- {r['boulder']} at {where(r['key'])}, scale {scale_label(r['scale'])}: moved "
               f"{mm(r['early'] / r['scale'])} mm / S by t / √S = {r['early_t'] / math.sqrt(r['scale']):.2f} s, in "
               "still water: its displacement is not the wave's alone" for r in moved]
     return not moved, lines
@@ -211,20 +244,26 @@ def check_heavier_moves_less(rows, light="B111", heavy="B211"):
     pairs = []
     for r in rows:
         if r["boulder"] == heavy:
-            other = find(rows, light, r["scale"], r["ratio"])
+            other = find(rows, light, r["scale"], r["key"])
             if other:
-                pairs.append((r["scale"], r["ratio"], abs(other["dS"]), abs(r["dS"])))
+                pairs.append((r["scale"], r["key"], abs(other["dS"]), abs(r["dS"])))
     if not pairs:
         return None, [f"- no position with both {light} and {heavy} done yet"]
-    lines = [f"- scale {scale_label(s)}, X_B0/X_b = {x:g}: {light} {mm(a)} mm, {heavy} {mm(b)} mm"
-             + ("" if b < a else "  ← not less") for s, x, a, b in sorted(pairs)]
-    held = sum(b < a for _, _, a, b in pairs)
-    lines.insert(0, f"- {heavy} moved less than {light} at {held} of {len(pairs)} positions "
+    # Neither moved: nothing to compare (not counted).
+    counted = [(s, x, a, b) for s, x, a, b in pairs if a > 0 or b > 0]
+    lines = [f"- scale {scale_label(s)}, {where(x)}: {light} {mm(a)} mm, {heavy} {mm(b)} mm"
+             + ("  (neither moved: not counted)" if a == 0 and b == 0 else "" if b < a else "  ← not less")
+             for s, x, a, b in sorted(pairs)]
+    held = sum(b < a for _, _, a, b in counted)
+    lines.insert(0, f"- {heavy} moved less than {light} at {held} of {len(counted)} positions "
                  "(distances |displacement| / S compared within each scale)")
-    return held == len(pairs), lines
+    return (held == len(counted)) if counted else None, lines
 
 
-def check_decrease_past_breaking(rows, boulders=("B111", "B112"), at=1.0, past=1.05):
+def check_decrease_past_breaking(rows, at, past, boulders=("B111", "B112")):
+    """|displacement| / S at the position past X_b below the one at X_b."""
+    if at is None or past is None:
+        return None, ["- the study has no position at X_b and past it"]
     lines, results = [], []
     scales = sorted({r["scale"] for r in rows})
     for b in boulders:
@@ -232,21 +271,23 @@ def check_decrease_past_breaking(rows, boulders=("B111", "B112"), at=1.0, past=1
             r0, r1 = find(rows, b, s, at), find(rows, b, s, past)
             if not (r0 and r1):
                 continue
-            results.append(r1["d"] < r0["d"])
-            lines.append(f"- {b}, scale {scale_label(s)}: {mm(r0['dS'])} mm at {at:g}, "
-                         f"{mm(r1['dS'])} mm at {past:g} (displacement / S)"
-                         + ("" if results[-1] else "  ← does not decrease"))
-    if not results:
-        return None, [f"- no boulder with both X_B0/X_b = {at:g} and {past:g} done yet"]
-    return all(results), lines
+            a, c = abs(r0["dS"]), abs(r1["dS"])
+            if a > 0 or c > 0:
+                results.append(c < a)
+            lines.append(f"- {b}, scale {scale_label(s)}: {mm(a)} mm at {where(at)}, {mm(c)} mm at {where(past)} "
+                         "(|displacement| / S)"
+                         + ("  (neither moved: not counted)" if a == 0 and c == 0 else "" if c < a else "  ← does not decrease"))
+    if not lines:
+        return None, [f"- no boulder with both {where(at)} and {where(past)} done yet"]
+    return (all(results) if results else None), lines
 
 
 def check_froude(rows):
     lines, results = [], []
-    for r in sorted(rows, key=lambda r: (r["boulder"], r["ratio"], r["scale"])):
+    for r in sorted(rows, key=lambda r: (r["boulder"], r["key"], r["scale"])):
         if r["scale"] == 1:
             continue
-        base = find(rows, r["boulder"], 1.0, r["ratio"])
+        base = find(rows, r["boulder"], 1.0, r["key"])
         if not base:
             continue
         sliding = r["mode"] == "sliding" and base["mode"] == "sliding"
@@ -261,7 +302,7 @@ def check_froude(rows):
         note = "" if counted else f"  (not counted: {base['mode']} / {r['mode']})"
         if counted and not results[-1]:
             note = "  ← outside 25 %"
-        lines.append(f"- {r['boulder']} at {r['ratio']:g}, scale {scale_label(r['scale'])}: "
+        lines.append(f"- {r['boulder']} at {where(r['key'])}, scale {scale_label(r['scale'])}: "
                      f"{mm(r['dS'])} mm against {mm(base['dS'])} mm at scale 1, {text}{note}")
     if not lines:
         return None, ["- no position done at scale 1 and at another scale yet"]
@@ -287,8 +328,8 @@ def check_breaking_similarity(breaking):
 
 def check_convergence(rows, fine_rows):
     lines, results = [], []
-    for f in sorted(fine_rows, key=lambda r: (r["boulder"], r["scale"], r["ratio"])):
-        c = find(rows, f["boulder"], f["scale"], f["ratio"])
+    for f in sorted(fine_rows, key=lambda r: (r["boulder"], r["scale"], r["key"])):
+        c = find(rows, f["boulder"], f["scale"], f["key"])
         if not c:
             continue
         if f["d"] != 0:
@@ -297,7 +338,7 @@ def check_convergence(rows, fine_rows):
             text = pct(error) + ("" if results[-1] else "  ← outside 20 %")
         else:
             text = "the finer run did not move"
-        lines.append(f"- {f['boulder']} at {f['ratio']:g}, scale {scale_label(f['scale'])}: "
+        lines.append(f"- {f['boulder']} at {where(f['key'])}, scale {scale_label(f['scale'])}: "
                      f"{mm(c['d'])} mm here, {mm(f['d'])} mm at the finer dp: {text}")
     if not results:
         return None, ["- no case done in both campaigns yet"]
@@ -347,7 +388,7 @@ def figure(rows, study, path):
     for k in range(len(boulders), lines * columns):
         axes[k // columns][k % columns].set_visible(False)
     fig.tight_layout()
-    fig.savefig(path, dpi=120, metadata={"Software": None})
+    fig.savefig(path, format="png", dpi=120, metadata={"Software": None})
     plt.close(fig)
 
 
@@ -367,9 +408,10 @@ def page(study, study_path, out_path, rows, breaking, fine_rows, fine_breaking, 
          f"and breaking.csv ([`{study_rel}`]({study_rel}); docs/campaign.md): rerunning the campaign "
          "writes this page again. Do not edit it by hand.", "",
          f"- base case [`{os.path.basename(base_rel)}`]({base_rel}), dp {dp} at scale 1 (× S at scale S)",
-         f"- boulders {', '.join(study['boulders'])}; X_B0/X_b = "
-         f"{', '.join(f'{x:g}' for x in study['positions'])}; scales "
-         f"{', '.join(scale_label(s) for s in study['scales'])}",
+         f"- boulders {', '.join(study['boulders'])}; "
+         + ("X_B0/X_b = " if study["ratios"] else "X_B0 − X_b = ")
+         + ", ".join(f"{x:g}" for x in study["positions"]) + ("" if study["ratios"] else " m × S")
+         + "; scales " + ", ".join(scale_label(s) for s in study["scales"]),
          f"- {len(rows)} of {expected_cases(study)} boulder cases done"
          + ("" if len(rows) == expected_cases(study) else ": the tables below hold those done"), ""]
     if study["convergence"]:
@@ -397,11 +439,11 @@ def page(study, study_path, out_path, rows, breaking, fine_rows, fine_breaking, 
           "divided by the scale S (Froude similarity: lengths scale with S). A ring marks a "
           "boulder still moving at the end.", ""]
     scales = sorted({r["scale"] for r in rows})
-    head = "| boulder | X_B0/X_b | " + " | ".join(
+    head = "| boulder | " + ("X_B0/X_b" if study["ratios"] else "X_B0 − X_b [m × S]") + " | " + " | ".join(
         f"scale {scale_label(s)}: displacement / S [mm], mode" for s in scales) + " |"
     p += [head, "|---|---|" + "---|" * len(scales)]
     for b in study["boulders"]:
-        for x in sorted({r["ratio"] for r in rows if r["boulder"] == b}):
+        for x in sorted({r["key"] for r in rows if r["boulder"] == b}):
             cells = []
             for s in scales:
                 r = find(rows, b, s, x)
@@ -412,18 +454,24 @@ def page(study, study_path, out_path, rows, breaking, fine_rows, fine_breaking, 
     p.append("")
 
     runs = [r for r in rows if not r["twin_of"]]  # a width twin's rows repeat its original's
+    at, past = (1.0, 1.05) if study["ratios"] else (0.0, max(study["positions"]))
+    if at not in study["positions"] or past not in study["positions"]:
+        at = past = None
     checks = [
-        ("Every boulder has stopped at the displacement reported, or is flagged", check_stopped(runs)),
+        ("Every boulder has stopped at the displacement reported (one still moving is flagged)",
+         check_stopped(runs)),
         ("No boulder moved before the wave reached it", check_still_before_wave(runs)),
         ("B211 (twice B111's mass and friction area, the same frontal area) moves less than B111",
-         check_heavier_moves_less(rows)),
-        ("Past X_b (X_B0/X_b = 1.0 → 1.05) B111 and B112 move less", check_decrease_past_breaking(rows)),
+         check_heavier_moves_less(runs)),
+        ("Past X_b (" + (f"{where(at)} → {past:g}" if at is not None else "X_b and past it") + ") "
+         "B111 and B112 move less", check_decrease_past_breaking(runs, at, past)),
         ("Froude similarity: displacement / S within 25 % of scale 1 for the boulders that slide",
          check_froude(runs)),
         ("X_b / S within 2 % of scale 1", check_breaking_similarity(breaking)),
     ]
     if fine_rows is not None:
-        checks.append(("Convergence: the finer dp within 20 %", check_convergence(rows, fine_rows)))
+        checks.append(("Convergence: the finer dp within 20 %",
+                       check_convergence(runs, [r for r in fine_rows if not r["twin_of"]])))
     elif study["convergence"]:
         checks.append(("Convergence: the finer dp within 20 %",
                        (None, ["- the convergence campaign (DIR/convergence) has no case done yet"])))
@@ -445,7 +493,7 @@ def page(study, study_path, out_path, rows, breaking, fine_rows, fine_breaking, 
           "| case | wall time [s] |", "|---|---|"]
     for s, b in sorted(breaking.items()):
         p.append(f"| scale_{scale_label(s)}/breaking | {b['wall']:.0f} |")
-    for r in sorted(runs, key=lambda r: (r["scale"], r["boulder"], r["ratio"])):
+    for r in sorted(runs, key=lambda r: (r["scale"], r["boulder"], r["key"])):
         p.append(f"| {r['run']} | {r['wall']:.0f} |")
     p.append("")
     return "\n".join(p)
@@ -456,6 +504,7 @@ def main():
     if not args.output.endswith(".md"):
         raise InputError(f"-o {args.output}: expected a Markdown page ending in .md")
     study = read_study(args.study)
+    POSITIONS["ratios"] = study["ratios"]
     rows, breaking = read_results(args.dir), read_breaking(args.dir)
     moved_before_wave(args.dir, rows, breaking, study)
     fine_rows = fine_breaking = None
@@ -464,13 +513,17 @@ def main():
     stem = os.path.splitext(os.path.basename(args.output))[0]
     figures = os.path.join(os.path.dirname(os.path.abspath(args.output)), stem)
     os.makedirs(figures, exist_ok=True)
-    figure(rows, study, os.path.join(figures, "displacement.png"))
     text = page(study, args.study, args.output, rows, breaking, fine_rows, fine_breaking,
                 f"{stem}/displacement.png")
-    temporary = args.output + ".tmp"
-    with open(temporary, "w", encoding="utf-8") as out:
-        out.write(text)
-    os.replace(temporary, args.output)  # a reader never sees half a page
+    # Each file to a temporary name beside it, then renamed over the old one: a reader never
+    # sees half a figure or half a page, and two runs at once do not share a temporary file.
+    with tempfile.NamedTemporaryFile(dir=figures, suffix=".png", delete=False) as tmp:
+        figure(rows, study, tmp)
+    os.replace(tmp.name, os.path.join(figures, "displacement.png"))
+    folder = os.path.dirname(os.path.abspath(args.output))
+    with tempfile.NamedTemporaryFile("w", dir=folder, suffix=".md", delete=False, encoding="utf-8") as tmp:
+        tmp.write(text)
+    os.replace(tmp.name, args.output)
     print(f"wrote {args.output} and {os.path.join(figures, 'displacement.png')}")
 
 

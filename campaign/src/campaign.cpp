@@ -134,7 +134,25 @@ void run_script(const char* name, std::vector<std::string> args) {
     if (rc != 0) std::cerr << "campaign: warning: " << name << " exited with status " << rc << "\n";
 }
 
-// Width twins (plan.hpp) copy their original's result once the engine has run it.
+}  // namespace
+
+void recheck_boulders(const Study& s, const CampaignOptions& o, StatusBoard& board, const CaseSpec& breaking) {
+    auto& cases = board.cases();
+    for (std::size_t i = 0; i < cases.size(); ++i) {
+        const CaseSpec& c = cases[i].spec;
+        if (cases[i].state != CaseState::Skipped || c.kind != CaseSpec::Kind::Boulder || c.scale != breaking.scale)
+            continue;
+        std::string why;
+        if (!case_done(s, o.outdir, c, &why)) {
+            std::cout << "campaign: " << c.id << " runs again: " << why << std::endl;
+            board.set(i, CaseState::Pending);
+        }
+    }
+}
+
+namespace {
+
+// Width twins (plan.hpp) the engine left (Slurm runs none) copy their original's result.
 void resolve_twins(const Study& s, const CampaignOptions& o, StatusBoard& board) {
     auto& cases = board.cases();
     for (std::size_t i = 0; i < cases.size(); ++i) {
@@ -146,10 +164,14 @@ void resolve_twins(const Study& s, const CampaignOptions& o, StatusBoard& board)
         int st = 0;
         waitpid(spawn_logged(self_exe(), case_command(o, cases[i].spec.id), board.log_of(i)), &st, 0);
         std::string why;
-        if (exit_status(st) == 0 && case_done(s, o.outdir, cases[i].spec, &why))
+        if (exit_status(st) == 0 && case_done(s, o.outdir, cases[i].spec, &why)) {
             board.set(i, CaseState::Done);
-        else
-            board.set(i, CaseState::Failed, "not run: its width twin " + cases[i].spec.twin_of + " is not done");
+        } else {
+            std::ifstream failed(dir / kFailed);
+            std::string note;
+            std::getline(failed, note);
+            board.set(i, CaseState::Failed, note.empty() ? "not run: " + why : note);
+        }
     }
 }
 
@@ -200,8 +222,18 @@ long run_part(const Study& s, const CampaignOptions& o) {
     };
     write_tables();
     board.on_done(write_tables);
-    if (o.engine == "local") run_local(s, o, board);
-    else run_slurm(s, o, board);
+    if (o.engine == "local") {
+        run_local(s, o, board);  // it checks skipped boulder cases again after a breaking case ran
+    } else {
+        run_slurm(s, o, board);
+        // The boulder jobs were submitted before their breaking case ran again: one skipped
+        // whose X_b has changed since holds results of another placement.
+        for (const CaseStatus& b : board.cases())
+            if (b.spec.kind == CaseSpec::Kind::Breaking && b.state == CaseState::Done) recheck_boulders(s, o, board, b.spec);
+        for (std::size_t i = 0; i < board.cases().size(); ++i)
+            if (board.cases()[i].state == CaseState::Pending && board.cases()[i].spec.twin_of.empty())
+                board.set(i, CaseState::Failed, "its breaking case changed after it was submitted: run the campaign again");
+    }
     resolve_twins(s, o, board);
     board.print_table();
 

@@ -334,15 +334,18 @@ bool case_done(const Study& s, const fs::path& outdir, const CaseSpec& c, std::s
         const json done = read_json(dir / kDone);
         if (done.value("fingerprint", std::string()) != case_fingerprint(s, c))
             return no("DONE was written for other inputs (the study or base case changed)");
-        if (c.twin_of.empty()) finished_run(dir / "case");
+        // Everything the tables will read, read now: a case done is one they can use.
         if (c.kind == CaseSpec::Kind::Breaking) {
-            breaking_xb(dir);
+            read_breaking_result(dir);
         } else {
+            if (c.twin_of.empty()) finished_run(dir / "case");
             if (!fs::exists(dir / "floating_summary.csv")) return no("floating_summary.csv is missing");
-            const BoulderResult r = read_result(dir / "result.json");
+            const BoulderResult r = read_case_result(dir, c.id);
             // The boulder was placed from its breaking case's X_b: if that changed since
-            // (breaking.json written again), so did the case.
-            const double xb0 = position_xb0(s, c, breaking_xb(breaking_dir(outdir, c)));
+            // (breaking.json written again), so did the case. Without breaking.json the
+            // breaking case runs again first, and the boulder case is checked after it.
+            const fs::path bdir = breaking_dir(outdir, c);
+            const double xb0 = fs::exists(bdir / "breaking.json") ? position_xb0(s, c, breaking_xb(bdir)) : r.xb0;
             if (std::abs(r.xb0 - xb0) > 1e-9 * std::max(1.0, std::abs(xb0)))
                 return no("its boulder was placed at X_B0 = " + format_number(r.xb0) + " m, but its breaking case now gives " +
                           format_number(xb0) + " m");
@@ -350,7 +353,7 @@ bool case_done(const Study& s, const fs::path& outdir, const CaseSpec& c, std::s
             // it is; one still moving before it is not (the case runs again, to it).
             const double settle = s.settle_tmax * std::sqrt(c.scale);
             const fs::path run_dir = c.twin_of.empty() ? dir : case_dir(outdir, original_of(s, c));
-            if (s.settle_tmax > 0 && read_floating_row(dir / "floating_summary.csv").still_moving &&
+            if (s.settle_tmax > 0 && r.still_moving &&
                 finished_run(run_dir / "case").value("simulated_seconds", 0.0) < settle * (1 - 1e-9))
                 return no("its boulder still moved at the end, before settle_tmax");
         }

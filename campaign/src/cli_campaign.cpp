@@ -38,7 +38,8 @@ void add_command(CLI::App& app) {
     cmd->add_option("--sbatch", a->sbatch,
                     "slurm: more sbatch arguments for every job, whitespace-separated, e.g. "
                     "\"--time=12:00:00 --partition=compute --account=coast --mem-per-cpu=4G\"");
-    cmd->add_flag("--no-plot", a->no_plot, "do not run scripts/plot_displacement.py on results.csv");
+    cmd->add_flag("--no-plot", a->no_plot,
+                  "do not run scripts/plot_displacement.py and scripts/study_report.py (the plot and the results page)");
     // The per-case form both engines run (one job of the campaign); not for users.
     cmd->add_option("--case", a->case_id, "run one case of the study (used by the engines)")->group("");
     cmd->add_option("--threads", a->threads, "threads of the case's run (with --case)")->group("")

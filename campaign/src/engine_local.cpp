@@ -36,6 +36,12 @@ std::size_t breaking_index(const StatusBoard& board, const CaseSpec& c) {
     throw RunError("campaign: no breaking case for " + c.id);
 }
 
+std::size_t index_of(const StatusBoard& board, const std::string& id) {
+    for (std::size_t i = 0; i < board.cases().size(); ++i)
+        if (board.cases()[i].spec.id == id) return i;
+    throw RunError("campaign: no case " + id);
+}
+
 }  // namespace
 
 void run_local(const Study& s, const CampaignOptions& o, StatusBoard& board) {
@@ -49,13 +55,18 @@ void run_local(const Study& s, const CampaignOptions& o, StatusBoard& board) {
     for (;;) {
         // Start what is ready, in plan order (breaking cases come first).
         for (std::size_t i = 0; i < cases.size() && static_cast<int>(running.size()) < jobs; ++i) {
-            if (cases[i].state != CaseState::Pending || !cases[i].spec.twin_of.empty()) continue;
+            if (cases[i].state != CaseState::Pending) continue;
             const CaseSpec& c = cases[i].spec;
             if (c.kind == CaseSpec::Kind::Boulder) {
-                const std::size_t b = breaking_index(board, c);
+                // A boulder case after its breaking case; a width twin (a copy, milliseconds)
+                // after its original, so that its rows are in the tables as soon as the
+                // original's.
+                const std::size_t b = c.twin_of.empty() ? breaking_index(board, c) : index_of(board, c.twin_of);
                 const CaseState bs = cases[b].state;
                 if (bs == CaseState::Failed) {
-                    board.set(i, CaseState::Failed, "not run: its breaking case " + cases[b].spec.id + " failed");
+                    board.set(i, CaseState::Failed,
+                              std::string("not run: its ") + (c.twin_of.empty() ? "breaking case " : "width twin ") +
+                                  cases[b].spec.id + " failed");
                     continue;
                 }
                 if (bs != CaseState::Done && bs != CaseState::Skipped) continue;
@@ -83,6 +94,7 @@ void run_local(const Study& s, const CampaignOptions& o, StatusBoard& board) {
         std::string why;
         if (exit_status(st) == 0 && case_done(s, o.outdir, cases[i].spec, &why)) {
             board.set(i, CaseState::Done);
+            if (cases[i].spec.kind == CaseSpec::Kind::Breaking) recheck_boulders(s, o, board, cases[i].spec);
         } else {
             std::string note = first_line(o.outdir / cases[i].spec.id / kFailed);
             if (note.empty())
@@ -93,8 +105,7 @@ void run_local(const Study& s, const CampaignOptions& o, StatusBoard& board) {
     }
     // Whatever is still pending could never start (its breaking case failed).
     for (std::size_t i = 0; i < cases.size(); ++i)
-        if (cases[i].state == CaseState::Pending && cases[i].spec.twin_of.empty())
-            board.set(i, CaseState::Failed, "not run");
+        if (cases[i].state == CaseState::Pending) board.set(i, CaseState::Failed, "not run");
 }
 
 }  // namespace surge::campaign

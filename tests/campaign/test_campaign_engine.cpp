@@ -241,7 +241,7 @@ TEST_F(Campaign, PlotsResults) {
     EXPECT_GT(fs::file_size(dir / "displacement.png"), 10000u) << r.output;
     // The results page (scripts/study_report.py), with its figure, from the same results.
     const std::string page = slurp(dir / "study.md");
-    EXPECT_NE(page.find("- 8 of 8 boulder cases done"), std::string::npos) << page;
+    EXPECT_NE(page.find("- 8 of 8 boulder cases done"), std::string::npos) << page << r.output;
     EXPECT_NE(page.find("| 20 | 40.0000 | 2.0000 | 1.000 | 0.224 |"), std::string::npos) << page;
     EXPECT_NE(page.find("| B111 | 0.95 | 50.0, sliding | 2.5, sliding |"), std::string::npos) << page;
     // dx is the same 0.05 m at both scales, so displacement / S is 20 times smaller at 20.
@@ -337,7 +337,32 @@ TEST_F(Campaign, WidthTwinCopiesTheRunsOfItsOriginal) {
     setenv("FAKE_SURGE_FAIL", "scale_1/B111_r1/", 1);
     const auto failed = campaign();
     EXPECT_EQ(failed.exit_code, 1);
-    EXPECT_NE(failed.output.find("scale_1/B121_r1: not run: its width twin scale_1/B111_r1 is not done"), std::string::npos)
+    EXPECT_NE(failed.output.find("scale_1/B121_r1: not run: its width twin scale_1/B111_r1 failed"), std::string::npos)
         << failed.output;
     EXPECT_FALSE(row("B121", "1", "0.95").empty());
+}
+
+// The breaking case runs again (its output lost) and finds another X_b: the boulder cases
+// of that scale that were done are placed again, and only those.
+TEST_F(Campaign, BoulderCasesFollowABreakingCaseThatRanAgain) {
+    ASSERT_EQ(campaign().exit_code, 0);
+    const std::size_t first = count_lines(calls);
+    // A breaking.json lost: the breaking case runs again; the fake finds X_b = 2 m again, so
+    // no boulder case runs.
+    fs::remove(dir / "scale_1" / "breaking" / "breaking.json");
+    auto r = campaign();
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_EQ(count_lines(calls), first + 3);
+    // Its run lost while breaking.json says 2.1 m: it runs again and writes 2 m, so the
+    // scale-1 boulder cases (placed from 2.1 m) run again in the same campaign.
+    surge::test::write_file(dir / "scale_1" / "breaking" / "breaking.json", "{\"xb\": 2.1, \"tb\": 1.0}\n");
+    ASSERT_EQ(campaign().exit_code, 0);  // places them from 2.1 m
+    EXPECT_EQ(row("B111", "1", "1")[3], "2.1");
+    const std::size_t before = count_lines(calls);
+    fs::remove(dir / "scale_1" / "breaking" / "case" / "out" / "run_summary.json");
+    r = campaign();
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_EQ(count_lines(calls), before + 3 + 4u * 3) << r.output;
+    EXPECT_EQ(row("B111", "1", "1")[3], "2");
+    EXPECT_NE(r.output.find("scale_1/B111_r1 runs again: its boulder was placed at X_B0 = 2.1 m"), std::string::npos) << r.output;
 }

@@ -86,7 +86,7 @@ class StudyReport(unittest.TestCase):
         self.assertIn("| 20 | 42.3013 | 2.1151 | 10.107 | 2.260 |", page)
         self.assertIn("| B112 | 1 | 60.0, sliding | 66.0, sliding, moving |", page)
         # Stopped: 11 of the 12 runs (the twin's 2 rows left out).
-        self.assertIn("flagged: **does not hold**", page)
+        self.assertIn("(one still moving is flagged): **does not hold**", page)
         self.assertIn("- 11 of 12 boulders had stopped", page)
         self.assertIn("- B112 at X_B0/X_b = 1, scale 20: still moving at the end (4.00 mm/s)", page)
         # B211 below B111 at 3 of 4 positions.
@@ -94,15 +94,18 @@ class StudyReport(unittest.TestCase):
         self.assertIn("- B211 moved less than B111 at 3 of 4 positions", page)
         self.assertIn("- scale 20, X_B0/X_b = 1.05: B111 40.0 mm, B211 45.0 mm  ← not less", page)
         # The fall past X_b: B112 at scale 20 rises.
-        self.assertIn("- B112, scale 20: 66.0 mm at 1, 70.0 mm at 1.05 (displacement / S)  ← does not decrease", page)
+        self.assertIn("- B112, scale 20: 66.0 mm at X_B0/X_b = 1, 70.0 mm at X_B0/X_b = 1.05 (|displacement| / S)  ← does not decrease", page)
         self.assertIn("B111 and B112 move less: **does not hold**", page)
         # Froude: 5 pairs slide at both scales (B211 at 1.0 does not), 3 within 25 %.
         self.assertIn("- 3 of 5 pairs that slide at both scales within 25 %", page)
-        self.assertIn("- B111 at 1, scale 20: 110.0 mm against 100.0 mm at scale 1, +10.0 %", page)
-        self.assertIn("- B112 at 1.05, scale 20: 70.0 mm against 50.0 mm at scale 1, +40.0 %  ← outside 25 %", page)
-        self.assertIn("- B211 at 1, scale 20: 1.0 mm against 20.0 mm at scale 1, -95.0 %  (not counted: sliding / none)", page)
+        self.assertIn("- B111 at X_B0/X_b = 1, scale 20: 110.0 mm against 100.0 mm at scale 1, +10.0 %", page)
+        self.assertIn("- B112 at X_B0/X_b = 1.05, scale 20: 70.0 mm against 50.0 mm at scale 1, +40.0 %  ← outside 25 %", page)
+        self.assertIn("- B211 at X_B0/X_b = 1, scale 20: 1.0 mm against 20.0 mm at scale 1, -95.0 %  (not counted: sliding / none)", page)
         # X_b / S: -0.30 %.
         self.assertIn("X_b / S within 2 % of scale 1: **holds**", page)
+        # Without a position past X_b the fall past it is not measurable.
+        write(os.path.join(self.root, "study.xml"), STUDY.replace('ratios="1.0 1.05"', 'ratios="1.0 1.025"'))
+        self.assertIn("### Past X_b (X_b and past it) B111 and B112 move less: not measurable yet", self.report())
         self.assertIn("- scale 20: X_b / S = 2.1151 m against 2.1215 m, -0.3 %", page)
         self.assertNotIn("Convergence", page)
         self.assertIn("### No boulder moved before the wave reached it: not measurable yet", page)
@@ -143,9 +146,28 @@ class StudyReport(unittest.TestCase):
               "scale,xb [m],xb_over_S [m],tb [s],tb_over_sqrtS [s],wall_time [s]\n1,2.13,2.13,2.28,2.28,4000\n")
         page = self.report("--convergence", fine)
         self.assertIn("### Convergence: the finer dp within 20 %: **does not hold**", page)
-        self.assertIn("- B111 at 1, scale 1: 100.0 mm here, 90.0 mm at the finer dp: +11.1 %", page)
-        self.assertIn("- B211 at 1, scale 1: 20.0 mm here, 30.0 mm at the finer dp: -33.3 %  ← outside 20 %", page)
+        self.assertIn("- B111 at X_B0/X_b = 1, scale 1: 100.0 mm here, 90.0 mm at the finer dp: +11.1 %", page)
+        self.assertIn("- B211 at X_B0/X_b = 1, scale 1: 20.0 mm here, 30.0 mm at the finer dp: -33.3 %  ← outside 20 %", page)
         self.assertIn("scale 1 X_b = 2.1300 m", page)
+
+    def test_offsets_pair_by_position_not_by_ratio(self):
+        # With offsets X_B0/X_b differs between the scales (X_b + 0.05 S against X_b S), so the
+        # pairs are found by the run's position; boulders that did not move are not counted.
+        write(os.path.join(self.root, "study.xml"), STUDY.replace('ratios="1.0 1.05"', 'offsets="0 0.05"'))
+        rows = [row("B111", 1, 1.0, 0.100, run="scale_1/B111_o0"),
+                row("B111", 20, 1.0, 0.105, run="scale_20/B111_o0"),
+                row("B111", 1, 1.0236, 0.050, run="scale_1/B111_o0.05"),
+                row("B111", 20, 1.0236, 0.040, run="scale_20/B111_o0.05"),
+                row("B211", 1, 1.0, 0.0, mode="none", run="scale_1/B211_o0"),
+                row("B211", 1, 1.0236, 0.0, mode="none", run="scale_1/B211_o0.05")]
+        rows[3] = rows[3].replace(",1.0236,", ",1.0239,", 1)
+        write(os.path.join(self.dir, "results.csv"), HEADER + "".join(rows))
+        page = self.report()
+        self.assertIn("X_B0 − X_b = 0, 0.05 m × S", page)
+        self.assertIn("- B111 at X_B0 = X_b +0.05 m × S, scale 20: 40.0 mm against 50.0 mm at scale 1, -20.0 %", page)
+        self.assertIn("- 2 of 2 pairs that slide at both scales within 25 %", page)
+        self.assertIn("- B111, scale 1: 100.0 mm at X_B0 = X_b +0 m × S, 50.0 mm at X_B0 = X_b +0.05 m × S", page)
+        self.assertIn("- B211 moved less than B111 at 2 of 2 positions", page)
 
     def test_bad_input_is_one_line(self):
         os.remove(os.path.join(self.dir, "breaking.csv"))
@@ -154,6 +176,11 @@ class StudyReport(unittest.TestCase):
         self.assertEqual(r.returncode, 2)
         self.assertEqual(r.stderr.strip().count("\n"), 0, r.stderr)
         self.assertIn("breaking.csv: missing (run `surge campaign` first)", r.stderr)
+        write(os.path.join(self.root, "study.xml"), STUDY.replace('<scales values="1 20"/>', "<scales/>"))
+        r = subprocess.run([sys.executable, SCRIPT, self.dir, "--study", os.path.join(self.root, "study.xml"),
+                            "-o", self.page_path], capture_output=True, text=True)
+        self.assertEqual(r.returncode, 2)
+        self.assertIn("study.xml: <scales>: an attribute is missing or not a number", r.stderr)
 
 
 if __name__ == "__main__":
