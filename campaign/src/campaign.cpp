@@ -136,12 +136,12 @@ void run_script(const char* name, std::vector<std::string> args) {
 
 }  // namespace
 
-void recheck_boulders(const Study& s, const CampaignOptions& o, StatusBoard& board, const CaseSpec& breaking) {
+void recheck_boulders(const Study& s, const CampaignOptions& o, StatusBoard& board) {
     auto& cases = board.cases();
     for (std::size_t i = 0; i < cases.size(); ++i) {
         const CaseSpec& c = cases[i].spec;
-        if (cases[i].state != CaseState::Skipped || c.kind != CaseSpec::Kind::Boulder || c.scale != breaking.scale)
-            continue;
+        // Every scale's: with place="similar" scale 1's breaking case places them all.
+        if (cases[i].state != CaseState::Skipped || c.kind != CaseSpec::Kind::Boulder) continue;
         std::string why;
         if (!case_done(s, o.outdir, c, &why)) {
             std::cout << "campaign: " << c.id << " runs again: " << why << std::endl;
@@ -229,7 +229,7 @@ long run_part(const Study& s, const CampaignOptions& o) {
         // The boulder jobs were submitted before their breaking case ran again: one skipped
         // whose X_b has changed since holds results of another placement.
         for (const CaseStatus& b : board.cases())
-            if (b.spec.kind == CaseSpec::Kind::Breaking && b.state == CaseState::Done) recheck_boulders(s, o, board, b.spec);
+            if (b.spec.kind == CaseSpec::Kind::Breaking && b.state == CaseState::Done) recheck_boulders(s, o, board);
         for (std::size_t i = 0; i < board.cases().size(); ++i)
             if (board.cases()[i].state == CaseState::Pending && board.cases()[i].spec.twin_of.empty())
                 board.set(i, CaseState::Failed, "its breaking case changed after it was submitted: run the campaign again");

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <ctime>
@@ -191,6 +192,22 @@ double position_xb0(const Study& s, const CaseSpec& c, double xb) {
     return s.use_offsets ? xb + v * c.scale : v * xb;
 }
 
+// The breaking case whose X_b places the boulder: its own scale's, or with place="similar"
+// scale 1's (the X_b then used is S times that one).
+bool placed_from_scale1(const Study& s, const CaseSpec& c) { return s.place_similar && c.scale != 1; }
+CaseSpec placing_breaking(const Study& s, const CaseSpec& c) {
+    CaseSpec b = breaking_of(c);
+    if (placed_from_scale1(s, c)) {
+        b.scale = 1;
+        b.scale_index = static_cast<int>(std::find(s.scales.begin(), s.scales.end(), 1.0) - s.scales.begin());
+        b.id = scale_folder(1) + "/breaking";
+    }
+    return b;
+}
+double placing_xb(const Study& s, const fs::path& outdir, const CaseSpec& c) {
+    return breaking_xb(case_dir(outdir, placing_breaking(s, c))) * (placed_from_scale1(s, c) ? c.scale : 1.0);
+}
+
 void run_breaking(const Study& s, const fs::path& outdir, const CaseSpec& c, int threads) {
     const fs::path dir = case_dir(outdir, c), base = base_xml(outdir, c);
     if (c.scale == 1) {
@@ -223,8 +240,10 @@ void run_boulder(const Study& s, const fs::path& outdir, const CaseSpec& c, int 
     std::string why;
     if (!case_done(s, outdir, breaking_of(c), &why))
         throw RunError("its breaking case " + breaking_of(c).id + " is not done (" + why + ")");
+    if (placed_from_scale1(s, c) && !case_done(s, outdir, placing_breaking(s, c), &why))
+        throw RunError("the breaking case that places it, " + placing_breaking(s, c).id + ", is not done (" + why + ")");
     const double xb = breaking_xb(breaking_dir(outdir, c));
-    const double xb0 = position_xb0(s, c, xb);
+    const double xb0 = position_xb0(s, c, placing_xb(s, outdir, c));
 
     tinyxml2::XMLDocument doc;
     xml_load_for_case(doc, base);
@@ -240,6 +259,9 @@ void run_boulder(const Study& s, const fs::path& outdir, const CaseSpec& c, int 
     p.ymid = s.ymid * c.scale;
     p.dp = s.dp > 0 ? s.dp * c.scale : case_dp(doc, base.string());
     const int mk = add_boulder(doc, base.string(), p, free_mk);
+    if (placed_from_scale1(s, c))
+        std::cout << "campaign: placed at " << format_number(c.scale) << " times its scale-1 position (place=\"similar\")"
+                  << std::endl;
     std::cout << "campaign: X_b = " << format_number(xb) << " m, X_B0 = " << format_number(xb0) << " m, boulder "
               << p.boulder.name << " as mkbound " << mk << ", mass " << format_number(boulder_pose(p).mass)
               << (p.dim == 2 ? " kg/m" : " kg") << std::endl;
@@ -298,6 +320,14 @@ void run_twin(const Study& s, const fs::path& outdir, const CaseSpec& c) {
 
 }  // namespace
 
+std::vector<std::string> case_prerequisites(const Study& s, const CaseSpec& c) {
+    if (c.kind == CaseSpec::Kind::Breaking) return {};
+    if (!c.twin_of.empty()) return {c.twin_of};
+    std::vector<std::string> ids{breaking_of(c).id};
+    if (placed_from_scale1(s, c)) ids.push_back(placing_breaking(s, c).id);
+    return ids;
+}
+
 double case_tmax(const Study& s, const CaseSpec& c) {
     const double t1 = c.kind == CaseSpec::Kind::Breaking ? s.breaking_tmax : s.boulder_tmax;
     return t1 > 0 ? t1 * std::sqrt(c.scale) : -1;
@@ -319,6 +349,8 @@ std::string case_fingerprint(const Study& s, const CaseSpec& c) {
           << b.width << " " << b.height << " " << b.density << " " << b.kfric << " " << b.restitution << "\nposition "
           << (s.use_offsets ? "offset " : "ratio ") << s.positions[c.position_index] << "\nslope " << s.toex << " "
           << s.toez << " " << s.gradient << " ymid " << s.ymid << " dim " << s.basecase_dim;
+        // Absent unless used: the cases placed as before keep their fingerprints.
+        if (placed_from_scale1(s, c)) f << "\nplaced similar to " << case_fingerprint(s, placing_breaking(s, c));
     }
     return fnv1a(f.str());
 }
@@ -344,8 +376,8 @@ bool case_done(const Study& s, const fs::path& outdir, const CaseSpec& c, std::s
             // The boulder was placed from its breaking case's X_b: if that changed since
             // (breaking.json written again), so did the case. Without breaking.json the
             // breaking case runs again first, and the boulder case is checked after it.
-            const fs::path bdir = breaking_dir(outdir, c);
-            const double xb0 = fs::exists(bdir / "breaking.json") ? position_xb0(s, c, breaking_xb(bdir)) : r.xb0;
+            const fs::path bdir = case_dir(outdir, placing_breaking(s, c));
+            const double xb0 = fs::exists(bdir / "breaking.json") ? position_xb0(s, c, placing_xb(s, outdir, c)) : r.xb0;
             if (std::abs(r.xb0 - xb0) > 1e-9 * std::max(1.0, std::abs(xb0)))
                 return no("its boulder was placed at X_B0 = " + format_number(r.xb0) + " m, but its breaking case now gives " +
                           format_number(xb0) + " m");
@@ -407,9 +439,10 @@ std::vector<std::string> describe_case(const Study& s, const fs::path& outdir, c
     } else {
         const Boulder& b = s.boulders[c.boulder_index];
         const double v = s.positions[c.position_index];
+        const std::string xb = placed_from_scale1(s, c) ? format_number(c.scale) + " X_b(scale 1)" : std::string("X_b");
         out.push_back("(" + (dir / "case.xml").string() + ": base.xml with " + b.name + " at X_B0 = " +
-                      (s.use_offsets ? "X_b + " + format_number(v * c.scale) + " m" : format_number(v) + " X_b") +
-                      ", X_b from " + (breaking_dir(outdir, c) / "breaking.json").string() + ")");
+                      (s.use_offsets ? xb + " + " + format_number(v * c.scale) + " m" : format_number(v) + " " + xb) +
+                      ", X_b from " + (case_dir(outdir, placing_breaking(s, c)) / "breaking.json").string() + ")");
     }
     out.push_back(command_line(exe, gencase_args(s, c, dir)));
     out.push_back(command_line(exe, run_args(s, c, dir, threads)));

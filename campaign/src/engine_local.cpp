@@ -27,15 +27,6 @@ std::string first_line(const fs::path& p) {
     return line;
 }
 
-// Index of the breaking case of c's scale.
-std::size_t breaking_index(const StatusBoard& board, const CaseSpec& c) {
-    for (std::size_t i = 0; i < board.cases().size(); ++i) {
-        const CaseSpec& o = board.cases()[i].spec;
-        if (o.kind == CaseSpec::Kind::Breaking && o.scale_index == c.scale_index) return i;
-    }
-    throw RunError("campaign: no breaking case for " + c.id);
-}
-
 std::size_t index_of(const StatusBoard& board, const std::string& id) {
     for (std::size_t i = 0; i < board.cases().size(); ++i)
         if (board.cases()[i].spec.id == id) return i;
@@ -57,20 +48,21 @@ void run_local(const Study& s, const CampaignOptions& o, StatusBoard& board) {
         for (std::size_t i = 0; i < cases.size() && static_cast<int>(running.size()) < jobs; ++i) {
             if (cases[i].state != CaseState::Pending) continue;
             const CaseSpec& c = cases[i].spec;
-            if (c.kind == CaseSpec::Kind::Boulder) {
-                // A boulder case after its breaking case; a width twin (a copy, milliseconds)
-                // after its original, so that its rows are in the tables as soon as the
-                // original's.
-                const std::size_t b = c.twin_of.empty() ? breaking_index(board, c) : index_of(board, c.twin_of);
-                const CaseState bs = cases[b].state;
-                if (bs == CaseState::Failed) {
+            // A boulder case after its breaking case(s); a width twin (a copy, milliseconds)
+            // after its original, so that its rows are in the tables as soon as the original's.
+            bool ready = true, failed = false;
+            for (const std::string& id : case_prerequisites(s, c)) {
+                const CaseStatus& b = cases[index_of(board, id)];
+                if (b.state == CaseState::Failed) {
                     board.set(i, CaseState::Failed,
                               std::string("not run: its ") + (c.twin_of.empty() ? "breaking case " : "width twin ") +
-                                  cases[b].spec.id + " failed");
-                    continue;
+                                  id + " failed");
+                    failed = true;
+                    break;
                 }
-                if (bs != CaseState::Done && bs != CaseState::Skipped) continue;
+                ready = ready && (b.state == CaseState::Done || b.state == CaseState::Skipped);
             }
+            if (failed || !ready) continue;
             const fs::path dir = o.outdir / c.id;
             fs::create_directories(dir);
             std::error_code ec;
@@ -94,7 +86,7 @@ void run_local(const Study& s, const CampaignOptions& o, StatusBoard& board) {
         std::string why;
         if (exit_status(st) == 0 && case_done(s, o.outdir, cases[i].spec, &why)) {
             board.set(i, CaseState::Done);
-            if (cases[i].spec.kind == CaseSpec::Kind::Breaking) recheck_boulders(s, o, board, cases[i].spec);
+            if (cases[i].spec.kind == CaseSpec::Kind::Breaking) recheck_boulders(s, o, board);
         } else {
             std::string note = first_line(o.outdir / cases[i].spec.id / kFailed);
             if (note.empty())

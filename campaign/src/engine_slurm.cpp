@@ -12,6 +12,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -179,8 +180,16 @@ void run_slurm(const Study& s, const CampaignOptions& o, StatusBoard& board) {
     }
     for (const auto& [k, ids] : boulder_ids) {
         const std::string name = "boulders_" + scale_folder(s.scales[k]);
-        const auto bt = breaking_task.find(k);
-        const std::string dep = bt == breaking_task.end() ? "" : "afterok:" + breaking_job + "_" + std::to_string(bt->second);
+        // Its scale's breaking task, and with place="similar" scale 1's too (it places them).
+        std::string dep;
+        std::vector<int> scales_needed{k};
+        if (s.place_similar && s.scales[k] != 1)
+            scales_needed.push_back(static_cast<int>(std::find(s.scales.begin(), s.scales.end(), 1.0) - s.scales.begin()));
+        for (int needed : scales_needed) {
+            const auto bt = breaking_task.find(needed);
+            if (bt == breaking_task.end()) continue;  // already done
+            dep += (dep.empty() ? "afterok:" : ":") + breaking_job + "_" + std::to_string(bt->second);
+        }
         const std::string line = sbatch_line(s, o, name, ids.size(), threads, dep, write_array_script(o, name, ids));
         if (o.dry_run) std::cout << "campaign: would submit: " << line << "\n";
         else jobs.insert(submit(line));

@@ -239,7 +239,12 @@ Study read_study(const fs::path& path) {
                     xml::fail(file, e, "boulder " + b.name + " is already defined at line " + std::to_string(o.line));
             s.boulders.push_back(b);
         } else if (n == "positions") {
-            xml::check_attributes(file, e, {"ratios", "offsets"});
+            xml::check_attributes(file, e, {"ratios", "offsets", "place"});
+            if (const char* place = e->Attribute("place")) {
+                if (std::strcmp(place, "similar") != 0 && std::strcmp(place, "own") != 0)
+                    xml::fail(file, e, std::string("attribute place must be own (each scale's X_b) or similar (S times the scale-1 position), got \"") + place + "\"");
+                s.place_similar = std::strcmp(place, "similar") == 0;
+            }
             if (xml::has(e, "ratios") == xml::has(e, "offsets"))
                 xml::fail(file, e, "give exactly one of ratios=\"...\" (X_B0 / X_b) or offsets=\"...\" (X_B0 - X_b, m)");
             s.use_offsets = xml::has(e, "offsets");
@@ -300,6 +305,8 @@ Study read_study(const fs::path& path) {
             if (s.positions[i] == s.positions[j])
                 xml::fail(file, positions, "position " + format_number(s.positions[i]) + " listed twice");
 
+    if (s.place_similar && std::find(s.scales.begin(), s.scales.end(), 1.0) == s.scales.end())
+        xml::fail(file, positions, "place=\"similar\" puts every scale's boulders at S times their scale-1 position: give scale 1 in <scales>");
     s.basecase_dim = base_dimension(file, basecase, s.basecase);
     if (s.basecase_dim == 3 && !s.has_ymid)
         xml::fail(file, root, "the base case is 3-D (definition pointmin.y != pointmax.y): give <flume ymid=\"...\"/>, "

@@ -5,6 +5,7 @@
 #   gencase XML OUTDIR [--dp]  OUTDIR/case.xml (the XML it was given) and OUTDIR/args
 #   run CASEDIR ...            CASEDIR/out/run_summary.json: finished, wall_seconds 1.5, at t = --tmax (or 1)
 #   post breaking CASEDIR -o F {"xb": 2.0 x S, "tb": 1.0}, S read from .../scale_S/...
+#                              (x $FAKE_SURGE_XB_FACTOR at scales other than 1 when set)
 #   post floating CASEDIR -o F one body, dx = 0.05 m, mode sliding, stopped (final speed 0)
 # FAKE_SURGE_FAIL=TEXT: `run` fails (status 3, run_summary "failed") when CASEDIR contains TEXT.
 # FAKE_SURGE_MOVING=TEXT: `post floating` says the body still moves (4 mm/s) when CASEDIR
@@ -37,7 +38,8 @@ case "$1" in
     case "$2" in
       breaking)
         s="$(scale_of "$3")"
-        xb=$(awk -v s="$s" 'BEGIN { printf "%.10g", 2.0 * s }')
+        f="${FAKE_SURGE_XB_FACTOR:-1}"; [ "$s" = 1 ] && f=1
+        xb=$(awk -v s="$s" -v f="$f" 'BEGIN { printf "%.10g", 2.0 * s * f }')
         echo "{\"xb\": $xb, \"tb\": 1.0, \"hb\": 0.03}" > "$5" ;;
       floating)
         printf 'body,mkbound,mk,t0 [s],t1 [s],x0 [m],y0 [m],z0 [m],x1 [m],y1 [m],z1 [m],dx [m],displacement [m],max_speed [m/s],max_rotation [deg],final_speed [m/s],mode,still_moving\n' > "$5"

@@ -50,8 +50,10 @@ protected:
         setenv("FAKE_SURGE_LOG", calls.c_str(), 1);
         unsetenv("FAKE_SURGE_FAIL");
         unsetenv("FAKE_SURGE_MOVING");
+        unsetenv("FAKE_SURGE_XB_FACTOR");
     }
     void TearDown() override {
+        unsetenv("FAKE_SURGE_XB_FACTOR");
         unsetenv("SURGE_EXE");
         unsetenv("FAKE_SURGE_LOG");
         unsetenv("FAKE_SURGE_FAIL");
@@ -272,6 +274,32 @@ TEST_F(Campaign, ConvergenceSubsetRunsIntoItsOwnFolder) {
     ASSERT_EQ(again.exit_code, 0) << again.output;
     EXPECT_EQ(count_lines(calls), 2u * 3 + 1 + 8u * 3 + 2u * 3);
     EXPECT_NE(again.output.find("study t_convergence: 2 cases (2 already done)"), std::string::npos) << again.output;
+}
+
+// place="similar": the scale-20 boulders at 20 times their scale-1 position, whatever the
+// scale-20 breaking case says (here 1 % further: 40.4 m); X_B0/X_b reports where they are.
+TEST_F(Campaign, SimilarPlacementUsesTwentyTimesTheScaleOnePosition) {
+    setenv("FAKE_SURGE_XB_FACTOR", "1.01", 1);
+    ASSERT_EQ(campaign().exit_code, 0);
+    EXPECT_EQ(row("B111", "20", "0.95")[3], "38.38");  // own X_b: 0.95 x 40.4 m
+    write_study("<positions ratios=\"0.95 1.0\" place=\"similar\"/>", "<run breaking_tmax=\"3\" boulder_tmax=\"2\"/>");
+    const std::size_t before = count_lines(calls);
+    const auto r = campaign("--engine local --jobs 2");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    // Scale 1's cases are placed as before and stay done; scale 20's 4 run again.
+    EXPECT_EQ(count_lines(calls), before + 4u * 3);
+    EXPECT_EQ(row("B111", "20", "0.9405940594"), (std::vector<std::string>{"B111", "20", "0.9405940594", "38", "0.05", "0.0025",
+                                                                            "sliding", "1.5", "0", "no", "scale_20/B111_r0.95"}));
+    EXPECT_EQ(row("B111", "1", "0.95")[3], "1.9");
+    EXPECT_NE(slurp(dir / "scale_20" / "B111_r0.95" / "case.log").find("placed at 20 times its scale-1 position"),
+              std::string::npos);
+    // Slurm: the scale-20 boulder array waits for both breaking tasks.
+    fs::remove_all(dir);
+    const auto dry = campaign("--engine slurm --dry-run");
+    ASSERT_EQ(dry.exit_code, 0) << dry.output;
+    EXPECT_NE(dry.output.find("--dependency=afterok:BREAKING_JOB_1:BREAKING_JOB_0 --kill-on-invalid-dep=yes"), std::string::npos)
+        << dry.output;
+    EXPECT_NE(dry.output.find("--dependency=afterok:BREAKING_JOB_0 --kill-on-invalid-dep=yes"), std::string::npos) << dry.output;
 }
 
 // A boulder still moving at the end of its run is flagged in results.csv.

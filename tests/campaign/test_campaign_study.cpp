@@ -124,6 +124,10 @@ TEST(CampaignStudy, BadFilesGiveFileLineElement) {
               "7: <scales>: scale 20 listed twice");
     EXPECT_EQ(error_of(b + slope + boulder + rest + "<run threads=\"1.5\"/>\n"),
               "8: <run>: attribute threads must be a whole number >= 1");
+    EXPECT_EQ(error_of(b + slope + boulder + "<positions ratios=\"1\" place=\"same\"/>\n<scales values=\"1\"/>\n"),
+              "6: <positions>: attribute place must be own (each scale's X_b) or similar (S times the scale-1 position), got \"same\"");
+    EXPECT_EQ(error_of(b + slope + boulder + "<positions ratios=\"1\" place=\"similar\"/>\n<scales values=\"20\"/>\n"),
+              "6: <positions>: place=\"similar\" puts every scale's boulders at S times their scale-1 position: give scale 1 in <scales>");
     EXPECT_EQ(error_of(b + slope + boulder + rest + "<run boulder_tmax=\"6\" settle_tmax=\"5\"/>\n"),
               "8: <run>: attribute settle_tmax must be above boulder_tmax (got 5 <= 6)");
     EXPECT_EQ(error_of(b + b + slope + boulder + rest), "4: <basecase>: given twice (first at line 3)");
@@ -233,4 +237,5 @@ TEST(CampaignStudy, ExampleStudiesRead) {
     EXPECT_EQ(s.convergence->basecase.filename(), "flume2d.xml");
     EXPECT_EQ(s.convergence->boulders.size(), 2u);
     EXPECT_EQ(s.settle_tmax, 10);
+    EXPECT_TRUE(s.place_similar);
 }

@@ -28,6 +28,10 @@ std::string case_fingerprint(const Study& s, const CaseSpec& c);
 std::vector<std::string> describe_case(const Study& s, const std::filesystem::path& outdir,
                                        const CaseSpec& c, int threads);
 
+// The cases that must be done before this one starts: a boulder case's breaking case (and
+// scale 1's with place="similar"), a width twin's original.
+std::vector<std::string> case_prerequisites(const Study& s, const CaseSpec& c);
+
 // Simulated time of a case's run at its scale (< 0: the case's TimeMax): t1 sqrt(S), Froude
 // similarity (time scales with the square root of length).
 double case_tmax(const Study& s, const CaseSpec& c);

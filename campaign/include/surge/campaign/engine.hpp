@@ -64,9 +64,9 @@ int run_campaign(const Study& s, const CampaignOptions& o);
 void run_local(const Study& s, const CampaignOptions& o, StatusBoard& board);
 void run_slurm(const Study& s, const CampaignOptions& o, StatusBoard& board);
 
-// After a breaking case ran: its scale's boulder cases skipped at the start are checked again
-// (their X_b may have changed) and become Pending when they no longer hold.
-void recheck_boulders(const Study& s, const CampaignOptions& o, StatusBoard& board, const CaseSpec& breaking);
+// After a breaking case ran: the boulder cases skipped at the start are checked again (their
+// X_b may have changed) and become Pending when they no longer hold.
+void recheck_boulders(const Study& s, const CampaignOptions& o, StatusBoard& board);
 
 // Threads per case of the local engine: max(1, cores / jobs), and no more than the study's
 // threads when it gives them (OpenMP threads spin when cores are oversubscribed).

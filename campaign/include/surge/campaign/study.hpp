@@ -36,6 +36,10 @@ struct Study {
     std::vector<Boulder> boulders;
     bool use_offsets = false;        // positions: X_b + offset (else ratio x X_b)
     std::vector<double> positions;   // the ratios, or the offsets in m at scale 1
+    // <positions place="similar">: every scale puts its boulders at S times their scale-1
+    // position (X_b of scale 1 x S), so that the particle lattice meets each boulder as at
+    // scale 1 and the cases are similar to the particle; default: each scale's own X_b.
+    bool place_similar = false;
     std::vector<double> scales;
     double breaking_tmax = -1, boulder_tmax = -1;  // s at scale 1; < 0: the case's TimeMax
     // s at scale 1; > 0: a boulder still moving at the end of its run is run on (a restart),
