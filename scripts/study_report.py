@@ -58,7 +58,7 @@ def read_study(path):
         raise InputError(f"{path}: the root element must be <study>")
     study = {"name": root.get("name", ""), "boulders": {}, "dp": None, "basecase": "",
              "positions": [], "scales": [], "breaking_tmax": None, "boulder_tmax": None,
-             "convergence": None, "ratios": True}
+             "convergence": None, "ratios": True, "similar": False}
     for e in root:
         try:
             read_element(study, e, path)
@@ -82,6 +82,7 @@ def read_element(study, e, path):
     elif e.tag == "positions":
         study["positions"] = [float(v) for v in (e.get("ratios") or e.get("offsets")).split()]
         study["ratios"] = e.get("ratios") is not None
+        study["similar"] = e.get("place") == "similar"
     elif e.tag == "scales":
         study["scales"] = [float(v) for v in e.get("values").split()]
     elif e.tag == "convergence":
@@ -419,6 +420,10 @@ def page(study, study_path, out_path, rows, breaking, fine_rows, fine_breaking, 
         p.insert(len(p) - 1, f"- convergence subset: {', '.join(c['boulders'].split())} at X_B0/X_b = "
                  f"{', '.join(c['positions'].split())}, scale {', '.join(c['scales'].split())}, on "
                  f"`{os.path.basename(c['basecase'])}` at dp {c['dp'] * 1000:g} mm")
+    if study["similar"]:
+        p.insert(len(p) - 1, "- placed similarly (`place=\"similar\"`): at scale S the boulders sit at S times their "
+                 "scale-1 position, so their X_B0/X_b' differs from the position in the tables by the ratio of "
+                 "X_b'/S to X_b (results.csv has it as placed)")
     twins = sorted({(r["boulder"], r["twin_of"]) for r in rows if r["twin_of"]})
     for b, t in twins:
         p.append(f"- {b} differs from {t} only in its width: in 2-D (per metre of width) it is the "

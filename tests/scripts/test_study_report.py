@@ -168,6 +168,10 @@ class StudyReport(unittest.TestCase):
         self.assertIn("- 2 of 2 pairs that slide at both scales within 25 %", page)
         self.assertIn("- B111, scale 1: 100.0 mm at X_B0 = X_b +0 m × S, 50.0 mm at X_B0 = X_b +0.05 m × S", page)
         self.assertIn("- B211 moved less than B111 at 2 of 2 positions", page)
+        self.assertNotIn("placed similarly", page)
+        write(os.path.join(self.root, "study.xml"),
+              STUDY.replace('ratios="1.0 1.05"', 'offsets="0 0.05" place="similar"'))
+        self.assertIn("- placed similarly (`place=\"similar\"`): at scale S the boulders sit at S times", self.report())
 
     def test_bad_input_is_one_line(self):
         os.remove(os.path.join(self.dir, "breaking.csv"))
