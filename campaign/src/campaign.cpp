@@ -9,6 +9,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -60,6 +61,13 @@ void StatusBoard::print_table() const {
         std::printf("campaign: %-28s %-8s %s\n", cases_[i].spec.id.c_str(), state_name(cases_[i].state),
                     log_of(i).string().c_str());
     std::fflush(stdout);
+}
+
+std::string first_line(const fs::path& p) {
+    std::ifstream in(p);
+    std::string line;
+    std::getline(in, line);
+    return line;
 }
 
 std::vector<std::string> case_command(const CampaignOptions& o, const std::string& id) {
@@ -167,9 +175,7 @@ void resolve_twins(const Study& s, const CampaignOptions& o, StatusBoard& board)
         if (exit_status(st) == 0 && case_done(s, o.outdir, cases[i].spec, &why)) {
             board.set(i, CaseState::Done);
         } else {
-            std::ifstream failed(dir / kFailed);
-            std::string note;
-            std::getline(failed, note);
+            const std::string note = first_line(dir / kFailed);
             board.set(i, CaseState::Failed, note.empty() ? "not run: " + why : note);
         }
     }
@@ -228,8 +234,10 @@ long run_part(const Study& s, const CampaignOptions& o) {
         run_slurm(s, o, board);
         // The boulder jobs were submitted before their breaking case ran again: one skipped
         // whose X_b has changed since holds results of another placement.
-        for (const CaseStatus& b : board.cases())
-            if (b.spec.kind == CaseSpec::Kind::Breaking && b.state == CaseState::Done) recheck_boulders(s, o, board);
+        if (std::any_of(board.cases().begin(), board.cases().end(), [](const CaseStatus& b) {
+                return b.spec.kind == CaseSpec::Kind::Breaking && b.state == CaseState::Done;
+            }))
+            recheck_boulders(s, o, board);
         for (std::size_t i = 0; i < board.cases().size(); ++i)
             if (board.cases()[i].state == CaseState::Pending && board.cases()[i].spec.twin_of.empty())
                 board.set(i, CaseState::Failed, "its breaking case changed after it was submitted: run the campaign again");

@@ -135,13 +135,17 @@ json finished_run(const fs::path& casedir) {
     return j;
 }
 
-double breaking_xb(const fs::path& dir) {
+// A breaking case's breaking.json, its xb checked.
+json breaking_json(const fs::path& dir) {
     const fs::path p = dir / "breaking.json";
     if (!fs::exists(p)) throw RunError(p.string() + " is missing");
-    const double xb = json_number(read_json(p), "xb", p);
+    json j = read_json(p);
+    const double xb = json_number(j, "xb", p);
     if (!(xb > 0)) throw RunError(p.string() + ": xb = " + format_number(xb) + " m is not a breaking position");
-    return xb;
+    return j;
 }
+
+double breaking_xb(const fs::path& dir) { return breaking_json(dir)["xb"].get<double>(); }
 
 }  // namespace
 
@@ -370,7 +374,8 @@ bool case_done(const Study& s, const fs::path& outdir, const CaseSpec& c, std::s
         if (c.kind == CaseSpec::Kind::Breaking) {
             read_breaking_result(dir);
         } else {
-            if (c.twin_of.empty()) finished_run(dir / "case");
+            json run;  // the run's summary; a twin has none of its own (its original's is read if needed)
+            if (c.twin_of.empty()) run = finished_run(dir / "case");
             if (!fs::exists(dir / "floating_summary.csv")) return no("floating_summary.csv is missing");
             const BoulderResult r = read_case_result(dir, c.id);
             // The boulder was placed from its breaking case's X_b: if that changed since
@@ -383,11 +388,11 @@ bool case_done(const Study& s, const fs::path& outdir, const CaseSpec& c, std::s
                           format_number(xb0) + " m");
             // settle_tmax is not in the fingerprint: a boulder that stopped is done whatever
             // it is; one still moving before it is not (the case runs again, to it).
-            const double settle = s.settle_tmax * std::sqrt(c.scale);
-            const fs::path run_dir = c.twin_of.empty() ? dir : case_dir(outdir, original_of(s, c));
-            if (s.settle_tmax > 0 && r.still_moving &&
-                finished_run(run_dir / "case").value("simulated_seconds", 0.0) < settle * (1 - 1e-9))
-                return no("its boulder still moved at the end, before settle_tmax");
+            if (s.settle_tmax > 0 && r.still_moving) {
+                if (run.is_null()) run = finished_run(case_dir(outdir, original_of(s, c)) / "case");
+                if (run.value("simulated_seconds", 0.0) < s.settle_tmax * std::sqrt(c.scale) * (1 - 1e-9))
+                    return no("its boulder still moved at the end, before settle_tmax");
+            }
         }
     } catch (const std::exception& e) {
         return no(e.what());
@@ -473,9 +478,10 @@ BoulderResult read_result(const fs::path& p) {
 
 BreakingResult read_breaking_result(const fs::path& dir) {
     const fs::path p = dir / "breaking.json";
+    const json j = breaking_json(dir);
     BreakingResult b;
-    b.xb = breaking_xb(dir);
-    b.tb = json_number(read_json(p), "tb", p);
+    b.xb = j["xb"].get<double>();
+    b.tb = json_number(j, "tb", p);
     const json run = finished_run(dir / "case");
     b.wall_time = run.value("wall_seconds_total", run.value("wall_seconds", 0.0));
     return b;

@@ -10,7 +10,6 @@
 
 #include <cerrno>
 #include <cstring>
-#include <fstream>
 #include <iostream>
 #include <map>
 #include <sstream>
@@ -20,12 +19,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string first_line(const fs::path& p) {
-    std::ifstream in(p);
-    std::string line;
-    std::getline(in, line);
-    return line;
-}
 
 std::size_t index_of(const StatusBoard& board, const std::string& id) {
     for (std::size_t i = 0; i < board.cases().size(); ++i)

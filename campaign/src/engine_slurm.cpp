@@ -51,12 +51,6 @@ std::string trim(std::string s) {
     return s;
 }
 
-std::string first_line(const fs::path& p) {
-    std::ifstream in(p);
-    std::string line;
-    std::getline(in, line);
-    return line;
-}
 
 // DIR/<id>/job.sh: the case as a plain shell command, its output to the case log.
 void write_case_script(const Study& s, const CampaignOptions& o, const CaseSpec& c, int threads) {

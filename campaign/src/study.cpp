@@ -52,14 +52,20 @@ int base_dimension(const std::string& study_file, const Elem* basecase_elem, con
 }
 
 // The case XML named by attribute `attr` of e (relative to the study file), which must exist;
-// e allows no other attribute.
-fs::path base_case_file(const std::string& file, const fs::path& study, const Elem* e, const char* attr) {
-    xml::check_attributes(file, e, {attr});
+// `what` follows "missing attribute ATTR" when it is absent.
+fs::path case_file(const std::string& file, const fs::path& study, const Elem* e, const char* attr,
+                   const std::string& what = "") {
     const char* f = e->Attribute(attr);
-    if (!f || !*f) xml::fail(file, e, std::string("missing attribute ") + attr);
+    if (!f || !*f) xml::fail(file, e, std::string("missing attribute ") + attr + what);
     const fs::path p = fs::absolute(study.parent_path() / f).lexically_normal();
     if (!fs::is_regular_file(p)) xml::fail(file, e, "base case " + p.string() + " does not exist");
     return p;
+}
+
+// The same, e allowing no other attribute.
+fs::path base_case_file(const std::string& file, const fs::path& study, const Elem* e, const char* attr) {
+    xml::check_attributes(file, e, {attr});
+    return case_file(file, study, e, attr);
 }
 
 Boulder read_boulder(const std::string& file, const Elem* e) {
@@ -146,19 +152,14 @@ std::shared_ptr<const Study> read_convergence(const std::string& file, const fs:
     c->report_page.clear();
     c->warnings.clear();
     c->convergence = nullptr;
-    const char* base = e->Attribute("basecase");
-    if (!base || !*base) xml::fail(file, e, "missing attribute basecase (the finer base case)");
-    c->basecase = fs::absolute(path.parent_path() / base).lexically_normal();
-    if (!fs::is_regular_file(c->basecase)) xml::fail(file, e, "base case " + c->basecase.string() + " does not exist");
+    c->basecase = case_file(file, path, e, "basecase", " (the finer base case)");
     c->basecase_dim = base_dimension(file, e, c->basecase);
     if (c->basecase_dim != s.basecase_dim)
         xml::fail(file, e, "base case " + c->basecase.string() + " is " + std::to_string(c->basecase_dim) +
                                "-D, the study's is " + std::to_string(s.basecase_dim) + "-D");
     c->breaking_basecase.clear();
     if (const char* b = e->Attribute("breaking"); b && *b) {
-        c->breaking_basecase = fs::absolute(path.parent_path() / b).lexically_normal();
-        if (!fs::is_regular_file(c->breaking_basecase))
-            xml::fail(file, e, "base case " + c->breaking_basecase.string() + " does not exist");
+        c->breaking_basecase = case_file(file, path, e, "breaking");
     } else if (!s.breaking_basecase.empty()) {
         xml::fail(file, e, "the study gives <breaking basecase>: give the finer breaking base case as breaking=\"...\"");
     }

@@ -23,6 +23,9 @@ struct CampaignOptions {
     std::vector<std::string> sbatch;   // slurm: extra sbatch arguments (--time, --partition, ...)
 };
 
+// The first line of a file (a FAILED marker's reason); empty when it is absent.
+std::string first_line(const std::filesystem::path& p);
+
 // The hidden per-case command of a case: `campaign STUDY --case ID -o DIR [--part P]`.
 std::vector<std::string> case_command(const CampaignOptions& o, const std::string& id);
 
