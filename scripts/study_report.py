@@ -152,31 +152,38 @@ def moved_before_wave(folder, rows, breaking, study):
     """Each run's largest distance of the boulder's centre from its start before the wave can
     have reached it (t < t_b - 0.5 sqrt(S): the crest is then ~0.4 m before X_b and the
     solitary wave's front, eta > 5 % of H some 0.18 m ahead of it, still short of the
-    positions studied), from the case's floating.csv; None where there is none."""
+    positions studied), from the case's floating.csv; None where there is none. A width
+    twin's row shares its original's run, read once."""
+    read = {}
     for row in rows:
         row["early"] = None
         b = breaking.get(row["scale"])
         path = os.path.join(folder, row["run"], "case", "out", "floating.csv")
         if b is None or not os.path.exists(path):
             continue
-        limit = b["tb"] - 0.5 * math.sqrt(row["scale"])
-        with open(path, newline="") as f:
-            reader = csv.DictReader(f)
-            start, early, at = None, 0.0, 0.0
-            for line, r in enumerate(reader, start=2):
-                try:
-                    t, x, z = (float(r[c]) for c in ("time [s]", "cx [m]", "cz [m]"))
-                except (KeyError, TypeError, ValueError):
-                    raise InputError(f"{path}:{line}: expected numbers in columns 'time [s]', 'cx [m]' "
-                                     "and 'cz [m]' (a floating.csv of `surge run`)") from None
-                if t >= limit:
-                    break
-                start = start or (x, z)
-                d = math.hypot(x - start[0], z - start[1])
-                if d > early:
-                    early, at = d, t
-        row["early"], row["early_t"] = early, at
+        if path not in read:
+            read[path] = early_motion(path, b["tb"] - 0.5 * math.sqrt(row["scale"]))
+        row["early"], row["early_t"] = read[path]
         row["dp"] = study["dp"] * row["scale"]
+
+
+def early_motion(path, limit):
+    """The largest distance of the body's centre from its start before time limit, and when."""
+    with open(path, newline="") as f:
+        start, early, at = None, 0.0, 0.0
+        for line, r in enumerate(csv.DictReader(f), start=2):
+            try:
+                t, x, z = (float(r[c]) for c in ("time [s]", "cx [m]", "cz [m]"))
+            except (KeyError, TypeError, ValueError):
+                raise InputError(f"{path}:{line}: expected numbers in columns 'time [s]', 'cx [m]' "
+                                 "and 'cz [m]' (a floating.csv of `surge run`)") from None
+            if t >= limit:
+                break
+            start = start or (x, z)
+            d = math.hypot(x - start[0], z - start[1])
+            if d > early:
+                early, at = d, t
+    return early, at
 
 
 def read_breaking(folder):

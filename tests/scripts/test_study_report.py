@@ -71,9 +71,12 @@ class StudyReport(unittest.TestCase):
     def tearDown(self):
         self.tmp.cleanup()
 
+    def run_script(self, *extra):
+        return subprocess.run([sys.executable, SCRIPT, self.dir, "--study", os.path.join(self.root, "study.xml"),
+                               "-o", self.page_path, *extra], capture_output=True, text=True)
+
     def report(self, *extra):
-        r = subprocess.run([sys.executable, SCRIPT, self.dir, "--study", os.path.join(self.root, "study.xml"),
-                            "-o", self.page_path, *extra], capture_output=True, text=True)
+        r = self.run_script(*extra)
         self.assertEqual(r.returncode, 0, r.stderr)
         with open(self.page_path, encoding="utf-8") as f:
             return f.read()
@@ -175,14 +178,12 @@ class StudyReport(unittest.TestCase):
 
     def test_bad_input_is_one_line(self):
         os.remove(os.path.join(self.dir, "breaking.csv"))
-        r = subprocess.run([sys.executable, SCRIPT, self.dir, "--study", os.path.join(self.root, "study.xml"),
-                            "-o", self.page_path], capture_output=True, text=True)
+        r = self.run_script()
         self.assertEqual(r.returncode, 2)
         self.assertEqual(r.stderr.strip().count("\n"), 0, r.stderr)
         self.assertIn("breaking.csv: missing (run `surge campaign` first)", r.stderr)
         write(os.path.join(self.root, "study.xml"), STUDY.replace('<scales values="1 20"/>', "<scales/>"))
-        r = subprocess.run([sys.executable, SCRIPT, self.dir, "--study", os.path.join(self.root, "study.xml"),
-                            "-o", self.page_path], capture_output=True, text=True)
+        r = self.run_script()
         self.assertEqual(r.returncode, 2)
         self.assertIn("study.xml: <scales>: an attribute is missing or not a number", r.stderr)
 
