@@ -4,7 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 using namespace surge;
 using namespace surge::solver;
@@ -159,3 +161,84 @@ TEST(RigidWorld, FreeFallAndStateRoundTrip) {
     w2.step(1e-3, {}, {});
     EXPECT_EQ(w.state(b).center.z(), w2.state(b2).center.z());
 }
+
+// Froude similarity of the contact model alone (issue 18: the study compares boulders at
+// scale 1 and 20). Under Froude scaling (lengths and dp x S, times and dt x sqrt(S),
+// velocities x sqrt(S), masses x S^3, g unchanged) the semi-implicit Euler step, ERP
+// (a fraction per step), the contact layer (distancedp * dp) and the contact compliance
+// (CFM = contact_compliance * dt / m) are exactly similar. Two contact constants are
+// absolute speeds, not scaled; their effect on a slide is bounded by theory:
+// - stick speed v_s = 1e-3 m/s: the static coefficient takes over for the last v_s of the
+//   slide, which moves the stopping point by at most v_s^2 / (2 mu_k g) = 8.5e-8 m at
+//   either scale (in scale-1 units), 1e-5 of the ~8 mm the block travels;
+// - bounce threshold 1e-3 m/s: impacts below it stay inelastic; with restitution 0.3 a
+//   bounce at that speed rises e^2 v^2 / (2 g) ~ 5e-9 m.
+// So the scale-20 track divided by S must follow the scale-1 track to 1e-4 of its length
+// (ten times the larger bound). A stick speed of 0.1 m/s would move it by 11 % and fail,
+// and so did the fixed CFM of 1e-9 the contacts had before (1.3 %: 2e-7 of B111's 1/m at
+// scale 1, 3.6e-4 at scale 20, enough to change its bounces). The block is B111 (1 cm,
+// 2015 kg/m^3), dropped from 2 mm onto the bed at 0.3 m/s along x, with static 0.8 /
+// kinetic 0.6 friction and restitution 0.3: it bounces, slides and stops.
+namespace {
+struct FroudeSlide {
+    std::vector<double> x;   // displacement along x at each step, scale-1 units
+    double final_speed = 0;  // m/s, scale-1 units
+};
+
+FroudeSlide slide_at_scale(double S, bool planar) {
+    const double dp = 0.0025 * S, dt = 1e-5 * std::sqrt(S);
+    ContactSettingsOde cs;
+    cs.allowed_overlap = 0.5 * dp;
+    RigidWorld w(Vec3(0, 0, -kG), cs);
+    CollisionGeometry bed;
+    bed.kind = CollisionGeometry::Kind::Box;
+    bed.size = Vec3(4 * S, 1 * S, 0.2 * S);
+    bed.center = Vec3(0, 0, -0.1 * S);  // top at z = 0
+    ContactMaterial m{0.6, 0.8, 0.3};
+    w.add_fixed(bed, m);
+    const double a = 0.01 * S, rho = 2015;
+    RigidBodySpec s;
+    s.mass = rho * a * a * a;
+    s.inertia = Eigen::Matrix3d::Identity() * s.mass * a * a / 6;
+    s.center = Vec3(0, 0, 0.5 * a + 0.002 * S);
+    s.linear_velocity = Vec3(0.3 * std::sqrt(S), 0, 0);
+    s.shape.kind = CollisionGeometry::Kind::Box;
+    s.shape.size = Vec3(a, a, a);
+    s.shape.center = s.center;
+    s.material = m;
+    if (planar) {
+        s.translation_dof = Vec3(1, 0, 1);
+        s.rotation_dof = Vec3(0, 1, 0);
+    }
+    const int b = w.add_body(s);
+    FroudeSlide out;
+    for (int i = 0; i < 300000 / 2; ++i) {  // 1.5 s of scale-1 time
+        w.step(dt, {}, {});
+        out.x.push_back((w.state(b).center.x() - s.center.x()) / S);
+    }
+    out.final_speed = w.state(b).linear_velocity.norm() / std::sqrt(S);
+    return out;
+}
+}  // namespace
+
+class FroudeScaledContact : public ::testing::TestWithParam<bool> {};
+
+TEST_P(FroudeScaledContact, ABlockSlidesTheSameScaledDistanceAtScale20) {
+    const FroudeSlide s1 = slide_at_scale(1, GetParam());
+    const FroudeSlide s20 = slide_at_scale(20, GetParam());
+    const double length = s1.x.back();
+    // It flies 2 mm (t_f = sqrt(2 * 0.002 / g) = 20.2 ms) at 0.3 m/s, then friction only
+    // slows it: it travels at least v0 t_f = 6.06 mm and at most that plus Coulomb's
+    // stopping distance v0^2 / (2 mu_k g) = 7.6 mm; and it stops.
+    const double v0 = 0.3, flight = v0 * std::sqrt(2 * 0.002 / kG);
+    EXPECT_GT(length, flight);
+    EXPECT_LT(length, flight + v0 * v0 / (2 * 0.6 * kG));
+    EXPECT_LT(s1.final_speed, 1e-3);
+    EXPECT_LT(s20.final_speed, 1e-3);
+    double worst = 0;
+    for (std::size_t i = 0; i < s1.x.size(); ++i) worst = std::max(worst, std::abs(s20.x[i] - s1.x[i]));
+    RecordProperty("worst_scaled_difference_over_length", std::to_string(worst / length));
+    EXPECT_LT(worst, 1e-4 * length) << "slide " << length << " m";
+}
+
+INSTANTIATE_TEST_SUITE_P(ThreeDAndPlanar, FroudeScaledContact, ::testing::Values(false, true));

@@ -9,8 +9,13 @@
 //   slip speed (friction_coefficient).
 // - Allowed overlap distancedp*dp as ODE's contact surface layer: contacts closer than
 //   that are not pushed apart, which stops jitter of resting bodies.
-// - ERP 0.2 / CFM 1e-9: overlap beyond the layer is removed over ~5 steps with a near
-//   rigid contact; SPH time steps (1e-5..1e-4 s) make that a fraction of a millisecond.
+// - ERP 0.2: overlap beyond the layer is removed over ~5 steps; SPH time steps
+//   (1e-5..1e-4 s) make that a fraction of a millisecond.
+// - Contact CFM = contact_compliance * dt / m, not a fixed value: ODE adds CFM / dt to the
+//   diagonal of the contact system, whose scale is 1/m, so the contact's softness is
+//   CFM m / dt, and only this choice keeps it the same under Froude scaling (masses S^3,
+//   steps sqrt(S)). A fixed CFM of 1e-9 was 2e-7 of B111's 1/m at scale 1 and 3.6e-4 at
+//   scale 20, and its bounces and slide differed by 1.3 % (test_rigid_world.cpp).
 // - Locked degrees of freedom (translationDOF / rotationDOF, and 2-D cases) as ODE
 //   linear and angular motors with zero target velocity and unbounded force: exact
 //   velocity constraints solved with the contacts.
@@ -152,6 +157,21 @@ struct RigidWorld::Impl {
         return dCreateTriMesh(space, data, nullptr, nullptr, nullptr);
     }
 
+    // The mass a contact between a and b (null: fixed) moves: the body's, or the reduced
+    // mass m_a m_b / (m_a + m_b) of two bodies.
+    static double pair_mass(dBodyID a, dBodyID b) {
+        const double ma = a ? mass_of(a) : 0, mb = b ? mass_of(b) : 0;
+        if (!a) return mb;
+        if (!b) return ma;
+        return ma * mb / (ma + mb);
+    }
+    static double mass_of(dBodyID b) {
+        dMass m;
+        dBodyGetMass(b, &m);
+        return m.mass;
+    }
+
+    double dt = 0;   // the step being taken (contact compliance)
     void collide_pair(dGeomID a, dGeomID b) {
         const auto& ia = geom_info[reinterpret_cast<std::size_t>(dGeomGetData(a))];
         const auto& ib = geom_info[reinterpret_cast<std::size_t>(dGeomGetData(b))];
@@ -173,7 +193,7 @@ struct RigidWorld::Impl {
             const double slip = vt.norm();
             ct.surface.mode = dContactApprox1 | dContactSoftCFM | dContactSoftERP;
             ct.surface.mu = friction_coefficient(mat, slip, settings.stick_speed);
-            ct.surface.soft_cfm = settings.cfm;
+            ct.surface.soft_cfm = settings.contact_compliance * dt / pair_mass(ba, bb);
             ct.surface.soft_erp = settings.erp;
             if (slip > 1e-12) {
                 ct.surface.mode |= dContactFDir1;
@@ -185,7 +205,7 @@ struct RigidWorld::Impl {
             if (mat.restitution > 0) {
                 ct.surface.mode |= dContactBounce;
                 ct.surface.bounce = mat.restitution;
-                ct.surface.bounce_vel = 1e-3;
+                ct.surface.bounce_vel = settings.bounce_speed;
             }
             dJointID j = dJointCreateContact(world, contacts, &ct);
             dJointAttach(j, ba, bb);
@@ -208,7 +228,7 @@ RigidWorld::RigidWorld(const Vec3& gravity, const ContactSettingsOde& settings)
     impl_->world = dWorldCreate();
     dWorldSetGravity(impl_->world, gravity.x(), gravity.y(), gravity.z());
     dWorldSetERP(impl_->world, settings.erp);
-    dWorldSetCFM(impl_->world, settings.cfm);
+    dWorldSetCFM(impl_->world, settings.joint_cfm);
     dWorldSetContactSurfaceLayer(impl_->world, settings.allowed_overlap);
     dWorldSetAutoDisableFlag(impl_->world, 0);
     // Simple space: pairs in insertion order, so collisions are deterministic.
@@ -347,6 +367,7 @@ void RigidWorld::step(double dt, const std::vector<Vec3>& forces, const std::vec
     w.feedback_bodies.clear();
     w.j_pending.clear();
     w.feedback.reserve(64);
+    w.dt = dt;
     if (w.settings.collide) dSpaceCollide(w.space, &w, &Impl::near_callback);
     // Feedback storage is stable only once all contacts exist (the vector may grow above).
     for (std::size_t k = 0; k < w.j_pending.size(); ++k) dJointSetFeedback(w.j_pending[k], &w.feedback[k]);

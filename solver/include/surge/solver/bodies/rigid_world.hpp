@@ -56,8 +56,13 @@ struct RigidBodySpec {
 struct ContactSettingsOde {
     double allowed_overlap = 0;   // m: distancedp * dp (ODE's contact surface layer)
     double erp = 0.2;             // fraction of remaining overlap corrected per step
-    double cfm = 1e-9;            // contact compliance (near rigid)
+    // Contact compliance relative to the pair's mass: each contact gets ODE's CFM =
+    // contact_compliance * dt / m (m: the body's mass, or the pair's reduced mass), so that
+    // the contact yields the same fraction of its impulse at any Froude scale (near rigid).
+    double contact_compliance = 1e-7;
+    double joint_cfm = 1e-9;      // ODE's world CFM, for the joints and locked-axis motors
     double stick_speed = 1e-3;    // m/s below which the static coefficient applies
+    double bounce_speed = 1e-3;   // m/s: normal impact speed below which no bounce
     int max_contacts = 16;        // per geometry pair
     bool collide = true;          // false: no contacts at all (chrono collision activate="false")
 };
