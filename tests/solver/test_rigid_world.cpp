@@ -212,7 +212,7 @@ FroudeSlide slide_at_scale(double S, bool planar) {
     }
     const int b = w.add_body(s);
     FroudeSlide out;
-    for (int i = 0; i < 300000 / 2; ++i) {  // 1.5 s of scale-1 time
+    for (int i = 0; i < 150000; ++i) {  // 1.5 s of scale-1 time
         w.step(dt, {}, {});
         out.x.push_back((w.state(b).center.x() - s.center.x()) / S);
     }

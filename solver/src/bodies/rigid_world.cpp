@@ -14,8 +14,9 @@
 // - Contact CFM = contact_compliance * dt / m, not a fixed value: ODE adds CFM / dt to the
 //   diagonal of the contact system, whose scale is 1/m, so the contact's softness is
 //   CFM m / dt, and only this choice keeps it the same under Froude scaling (masses S^3,
-//   steps sqrt(S)). A fixed CFM of 1e-9 was 2e-7 of B111's 1/m at scale 1 and 3.6e-4 at
-//   scale 20, and its bounces and slide differed by 1.3 % (test_rigid_world.cpp).
+//   steps sqrt(S)). A fixed CFM of 1e-9 was, at dt = 1e-5 s x sqrt(S), 2e-7 of B111's 1/m
+//   at scale 1 and 3.6e-4 at scale 20, and its bounces and slide differed by 1.3 %
+//   (test_rigid_world.cpp).
 // - Locked degrees of freedom (translationDOF / rotationDOF, and 2-D cases) as ODE
 //   linear and angular motors with zero target velocity and unbounded force: exact
 //   velocity constraints solved with the contacts.
@@ -160,9 +161,9 @@ struct RigidWorld::Impl {
     // The mass a contact between a and b (null: fixed) moves: the body's, or the reduced
     // mass m_a m_b / (m_a + m_b) of two bodies.
     static double pair_mass(dBodyID a, dBodyID b) {
-        const double ma = a ? mass_of(a) : 0, mb = b ? mass_of(b) : 0;
-        if (!a) return mb;
-        if (!b) return ma;
+        if (!a) return mass_of(b);
+        if (!b) return mass_of(a);
+        const double ma = mass_of(a), mb = mass_of(b);
         return ma * mb / (ma + mb);
     }
     static double mass_of(dBodyID b) {
@@ -181,6 +182,7 @@ struct RigidWorld::Impl {
         const ContactMaterial mat = combine(ia.material, ib.material);
         dBodyID ba = ia.body >= 0 ? bodies[ia.body] : nullptr;
         dBodyID bb = ib.body >= 0 ? bodies[ib.body] : nullptr;
+        const double soft_cfm = n > 0 ? settings.contact_compliance * dt / pair_mass(ba, bb) : 0;
         for (int k = 0; k < n; ++k) {
             dContact& ct = c[k];
             // Relative velocity at the contact point gives the slip direction and speed.
@@ -193,7 +195,7 @@ struct RigidWorld::Impl {
             const double slip = vt.norm();
             ct.surface.mode = dContactApprox1 | dContactSoftCFM | dContactSoftERP;
             ct.surface.mu = friction_coefficient(mat, slip, settings.stick_speed);
-            ct.surface.soft_cfm = settings.contact_compliance * dt / pair_mass(ba, bb);
+            ct.surface.soft_cfm = soft_cfm;
             ct.surface.soft_erp = settings.erp;
             if (slip > 1e-12) {
                 ct.surface.mode |= dContactFDir1;
