@@ -43,8 +43,10 @@ struct Lattice {
 
     double pressure(const VecN<D, double>& r) const { return rho0 * g * (zs - r[D - 1]) + grad_x * r[0]; }
 
-    // wall: "fluid", "fixed" or "none" for the layers below z = 0; fluid: lattice above them.
-    Lattice(const std::string& wall, bool fluid) {
+    // wall: "fluid", "fixed" or "none" for the layers below z = 0. water above them: "all"
+    // (the lattice), "none", or "tip": two columns three particles high against the body's
+    // face at x = −3 dp, as the swash tip that first reaches a boulder on a dry bed.
+    Lattice(const std::string& wall, const std::string& water) {
         const double h = 1.2 * std::sqrt(double(D)) * dp;
         ph.h = float(h);
         ph.support2 = float(4 * h * h);
@@ -74,7 +76,11 @@ struct Lattice {
                     else if (j < 0) {
                         if (wall == "none") continue;
                         if (wall == "fixed") t = ParticleType::Fixed;
-                    } else if (!fluid) continue;
+                    } else if (water == "none") {
+                        continue;
+                    } else if (water == "tip" && !(r[0] > -5 * dp && r[0] < -3 * dp && r[D - 1] < 3 * dp)) {
+                        continue;
+                    }
                     all.push_back({r, t});
                 }
         VecN<D, double> lo, hi;
@@ -163,7 +169,7 @@ struct Lattice {
 
 template <int D>
 void check_resting_body() {
-    const Lattice<D> immersed("fluid", true), resting("fixed", true);
+    const Lattice<D> immersed("fluid", "all"), resting("fixed", "all");
     const double vol = std::pow(6 * immersed.dp, D);
     const double m = immersed.lattice_moment();
     const VecN<D, double> fa = immersed.body_force(false);
@@ -183,16 +189,43 @@ TEST(WallPressure, RestingBodyGetsTheImmersedForce2D) { check_resting_body<2>();
 TEST(WallPressure, RestingBodyGetsTheImmersedForce3D) { check_resting_body<3>(); }
 
 TEST(WallPressure, NoFluidNoWallPressure) {
-    const Lattice<2> dry("fixed", false);
+    const Lattice<2> dry("fixed", "none");
     const VecN<2, double> f = dry.body_force(true);
     EXPECT_EQ(f[0], 0.0);
     EXPECT_EQ(f[1], 0.0);
+}
+
+// The swash tip on a boulder resting on a dry bed (docs/campaign.md, "B111 at 1.025"): six
+// fluid particles against one face, at an impact-like pressure that rises towards the face and
+// the bed (up to p_max). Whatever water gets under the base comes from them, so it cannot
+// press harder than p_max anywhere under it: the wall term's upward force is at most p_max
+// times the base's length (per unit width). Before air counted among the fit's samples, the
+// fit of the six alone was extrapolated under the base to many times p_max.
+TEST(WallPressure, SwashTipOnADryBedPressesTheBaseAtMostAtItsOwnPressure) {
+    Lattice<2> tip("fixed", "tip");
+    const double dp = tip.dp;
+    tip.zs = 3 * dp;
+    tip.grad_x = 5.0e4;   // Pa/m: 0.5 kPa per dp towards the face, besides 98 Pa per dp downwards
+    VecN<2, double> far;   // the tip's far upper corner, where the pressure is zero
+    far[0] = -5 * dp;
+    far[1] = 3 * dp;
+    double p_max = 0;
+    for (std::size_t i = 0; i < tip.type.size(); ++i)
+        if (tip.type[i] == ParticleType::Fluid) {
+            tip.press[i] = float(tip.pressure(tip.pos[i]) - tip.pressure(far));
+            p_max = std::max(p_max, double(tip.press[i]));
+        }
+    ASSERT_GT(p_max, 500.0);
+    const double wall_z = tip.body_force(true)[1] - tip.body_force(false)[1];
+    EXPECT_GT(wall_z, 0.0) << "the wet corner still presses up";
+    EXPECT_LT(wall_z, p_max * 6 * dp) << "p_max " << p_max << " Pa";
 }
 
 // Fluid only in one horizontal row around the body: the fit cannot see a vertical gradient,
 // so the wall pressure is the samples' mean (no extrapolation from a degenerate fit).
 TEST(WallPressure, DegenerateSamplesGiveTheirMean) {
     PressureMoments<2> s;
+    s.wet = true;
     for (double x : {-1.0, 0.0, 1.0, 2.0}) {
         Eigen::Vector3d phi(1, x, 0.5);
         s.m += phi * phi.transpose();

@@ -25,6 +25,16 @@
 // samples do not span every direction (|smallest eigenvalue| of the scaled normal matrix
 // < 1e-3 of the largest), the gradient is not fitted: p_wall is their weighted mean.
 //
+// Air is a sample too. Where no particle fills a body particle's kernel (a free surface, a
+// dry face), that empty part, Σ_e = 1 − Σ_j V_j W_kj, enters the fit as air at p = 0 with the
+// weight Σ_e / V at the centroid of the empty part, r_k − Σ_j V_j W_kj (r_j − r_k) / Σ_e (the
+// full kernel's first moment is zero). Without it a swash tip of a few particles on one face
+// of a boulder on a dry bed was fitted alone and its pressure extrapolated under the whole
+// base: 34–49 kPa from samples of at most 5.3 kPa, 50 times the boulder's weight upward
+// (docs/campaign.md, "B111 at 1.025"). Only an empty part above kAirShare counts: a lattice
+// fills the kernel to within about 1 %, a flat free surface leaves half of it empty, so a
+// submerged body has no air samples and its fit (and its exact hydrostatic force) is as before.
+//
 // Determinism: the per-particle moment sums and accelerations are computed in parallel, one
 // particle per thread; the sums over each body are serial in particle order and in double.
 #pragma once
@@ -60,7 +70,11 @@ template <int D>
 struct PressureMoments {
     Eigen::Matrix<double, D + 1, D + 1> m = Eigen::Matrix<double, D + 1, D + 1>::Zero();
     Eigen::Matrix<double, D + 1, 1> rhs = Eigen::Matrix<double, D + 1, 1>::Zero();
+    bool wet = false;   // some fluid among the samples (air alone gives no wall pressure)
 };
+
+// The least empty share of a body particle's kernel that counts as air (see the top).
+inline constexpr double kAirShare = 0.05;
 
 template <int D, class Kernel>
 PressureMoments<D> fluid_pressure_moments(const Kernel& kern, const Physics<D>& ph,
@@ -68,19 +82,45 @@ PressureMoments<D> fluid_pressure_moments(const Kernel& kern, const Physics<D>& 
                                           std::uint32_t a, const VecN<D, double>& rc) {
     PressureMoments<D> pm;
     const double inv_h = 1.0 / ph.h;
-    grid.for_each_range(pv.pos(a), 1, [&](std::uint32_t f, std::uint32_t l) {
-        for (std::uint32_t b = f; b < l; ++b) {
-            double r2 = 0;
-            for (int k = 0; k < D; ++k) r2 += (pv.x[k][a] - pv.x[k][b]) * (pv.x[k][a] - pv.x[k][b]);
-            if (r2 >= ph.support2) continue;
-            const double w = kern.w(float(std::sqrt(r2)));
-            Eigen::Matrix<double, D + 1, 1> phi;
-            phi[0] = 1;
-            for (int k = 0; k < D; ++k) phi[k + 1] = (pv.x[k][b] - rc[k]) * inv_h;
-            pm.m.noalias() += w * phi * phi.transpose();
-            pm.rhs += w * double(pv.press[b]) * phi;
-        }
-    });
+    auto add_sample = [&](const double* r, double weight, double p) {
+        Eigen::Matrix<double, D + 1, 1> phi;
+        phi[0] = 1;
+        for (int k = 0; k < D; ++k) phi[k + 1] = (r[k] - rc[k]) * inv_h;
+        pm.m.noalias() += weight * phi * phi.transpose();
+        pm.rhs += weight * p * phi;
+    };
+    // Kernel sum and first moment of every particle around a (air: what they leave empty).
+    double filled = 0, moment[D] = {};
+    auto each = [&](int group, double volume, bool sample) {
+        grid.for_each_range(pv.pos(a), group, [&](std::uint32_t f, std::uint32_t l) {
+            for (std::uint32_t b = f; b < l; ++b) {
+                double d[D], r2 = 0;
+                for (int k = 0; k < D; ++k) {
+                    d[k] = pv.x[k][b] - pv.x[k][a];
+                    r2 += d[k] * d[k];
+                }
+                if (r2 >= ph.support2) continue;
+                const double w = kern.w(float(std::sqrt(r2)));
+                filled += volume * w;
+                for (int k = 0; k < D; ++k) moment[k] += volume * w * d[k];
+                if (sample) {
+                    pm.wet = true;
+                    double rb[D];
+                    for (int k = 0; k < D; ++k) rb[k] = pv.x[k][b];
+                    add_sample(rb, w, double(pv.press[b]));
+                }
+            }
+        });
+    };
+    const double v_fluid = double(ph.mass_fluid) / ph.rho0, v_bound = double(ph.mass_bound) / ph.rho0;
+    each(1, v_fluid, true);
+    each(0, v_bound, false);
+    const double empty = 1 - filled;
+    if (empty > kAirShare) {
+        double r_air[D];
+        for (int k = 0; k < D; ++k) r_air[k] = pv.x[k][a] - moment[k] / empty;
+        add_sample(r_air, empty / v_fluid, 0.0);
+    }
     return pm;
 }
 
@@ -88,7 +128,7 @@ template <int D>
 WallPressureField<D> fit_wall_pressure(const PressureMoments<D>& s, const VecN<D, double>& rc, double h) {
     WallPressureField<D> f;
     f.origin = rc;
-    if (!(s.m(0, 0) > 0)) return f;   // no fluid around the body
+    if (!s.wet || !(s.m(0, 0) > 0)) return f;   // no fluid around the body
     f.valid = true;
     Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, D + 1, D + 1>> es(s.m / s.m(0, 0));
     const auto& ev = es.eigenvalues();
@@ -144,6 +184,7 @@ void add_wall_pressures(const Kernel& kern, const Physics<D>& ph, const Neighbou
     for (std::size_t j = 0; j < n; ++j) {   // serial, particle order: deterministic
         sum[std::size_t(bp.body[j])].m += mom[j].m;
         sum[std::size_t(bp.body[j])].rhs += mom[j].rhs;
+        sum[std::size_t(bp.body[j])].wet = sum[std::size_t(bp.body[j])].wet || mom[j].wet;
     }
     std::vector<WallPressureField<D>> field(rc.size());
     for (std::size_t b = 0; b < rc.size(); ++b) field[b] = fit_wall_pressure<D>(sum[b], rc[b], ph.h);
