@@ -43,6 +43,7 @@
 #include "surge/solver/sph/neighbour_grid.hpp"
 #include "surge/solver/sph/particle_view.hpp"
 #include "surge/solver/sph/physics.hpp"
+#include "surge/solver/terms/pair.hpp"
 
 #include <Eigen/Dense>
 
@@ -113,8 +114,8 @@ PressureMoments<D> fluid_pressure_moments(const Kernel& kern, const Physics<D>& 
         });
     };
     const double v_fluid = double(ph.mass_fluid) / ph.rho0, v_bound = double(ph.mass_bound) / ph.rho0;
-    each(1, v_fluid, true);
-    each(0, v_bound, false);
+    each(FluidNeighbours::group, v_fluid, true);
+    each(BoundaryNeighbours::group, v_bound, false);
     const double empty = 1 - filled;
     if (empty > kAirShare) {
         double r_air[D];
@@ -151,7 +152,7 @@ void add_wall_pressure(const Kernel& kern, const Physics<D>& ph, const Neighbour
     for (int k = 0; k < D; ++k) ra[k] = pv.x[k][a];
     const float pa = f.at(ra);
     const float coef0 = ph.mass_bound / (ph.rho0 * ph.rho0);
-    grid.for_each_range(ra, 0, [&](std::uint32_t first, std::uint32_t last) {
+    grid.for_each_range(ra, BoundaryNeighbours::group, [&](std::uint32_t first, std::uint32_t last) {
         for (std::uint32_t w = first; w < last; ++w) {
             if (type[w] == ParticleType::Floating) continue;   // bodies meet bodies through ODE
             float dx[D];
@@ -182,9 +183,10 @@ void add_wall_pressures(const Kernel& kern, const Physics<D>& ph, const Neighbou
         mom[j] = fluid_pressure_moments<D>(kern, ph, grid, pv, bp.index[j], rc[std::size_t(bp.body[j])]);
     std::vector<PressureMoments<D>> sum(rc.size());
     for (std::size_t j = 0; j < n; ++j) {   // serial, particle order: deterministic
-        sum[std::size_t(bp.body[j])].m += mom[j].m;
-        sum[std::size_t(bp.body[j])].rhs += mom[j].rhs;
-        sum[std::size_t(bp.body[j])].wet = sum[std::size_t(bp.body[j])].wet || mom[j].wet;
+        PressureMoments<D>& s = sum[std::size_t(bp.body[j])];
+        s.m += mom[j].m;
+        s.rhs += mom[j].rhs;
+        s.wet = s.wet || mom[j].wet;
     }
     std::vector<WallPressureField<D>> field(rc.size());
     for (std::size_t b = 0; b < rc.size(); ++b) field[b] = fit_wall_pressure<D>(sum[b], rc[b], ph.h);
