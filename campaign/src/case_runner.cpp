@@ -6,6 +6,7 @@
 #include "surge/core/clock.hpp"
 #include "surge/core/errors.hpp"
 #include "surge/core/staging.hpp"
+#include "resume.hpp"
 #include "xml_util.hpp"
 
 #include <nlohmann/json.hpp>
@@ -17,6 +18,7 @@
 #include <ctime>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 namespace surge::campaign {
@@ -115,13 +117,47 @@ std::vector<std::string> scale_args(const Study& s, const CaseSpec& c, const fs:
     return {"scale", s.basecase.string(), format_number(c.scale), "-o", base_xml(outdir, c).string()};
 }
 
+// A tool step that exited with a status other than 0.
+struct StepFailed : RunError {
+    StepFailed(const std::string& what, int s) : RunError(what), status(s) {}
+    int status;
+};
+
 void step(const std::vector<std::string>& args) {
     const fs::path exe = tool_exe();
     std::cout << "campaign: $ " << command_line(exe, args) << std::endl;
     const int rc = run_and_wait(exe, args);
     if (rc != 0)
-        throw RunError("surge " + args[0] + (args[0] == "post" ? " " + args[1] : std::string()) +
-                       " exited with status " + std::to_string(rc));
+        throw StepFailed("surge " + args[0] + (args[0] == "post" ? " " + args[1] : std::string()) +
+                             " exited with status " + std::to_string(rc),
+                         rc);
+}
+
+std::vector<std::string> restart_args(const fs::path& dir, int threads, const std::optional<double>& tmax) {
+    std::vector<std::string> a{"run", (dir / "case").string(), "--threads", std::to_string(threads), "--no-vtk", "--restart"};
+    if (tmax) a.insert(a.end(), {"--tmax", format_number(*tmax)});
+    return a;
+}
+
+// case.xml written, gencase, run to the case's time; or, when the case's last run was
+// interrupted, that run continued from its checkpoint to where it was going (resume.hpp).
+void make_and_run(const Study& s, const CaseSpec& c, const fs::path& dir, const tinyxml2::XMLDocument& doc, int threads) {
+    tinyxml2::XMLPrinter printer;  // what XMLDocument::SaveFile writes
+    doc.Print(&printer);
+    const std::string xml(printer.CStr(), static_cast<std::size_t>(printer.CStrSize() - 1));
+    const std::string fingerprint = case_fingerprint(s, c);
+    if (const auto target = interrupted_run(dir, fingerprint, xml)) {
+        std::cout << "campaign: its last run was interrupted: on from " << (dir / "case" / "out" / "checkpoint.h5").string()
+                  << std::endl;
+        step(restart_args(dir, threads, target->tmax));
+        return;
+    }
+    forget_run(dir);
+    write_text_atomic(dir / "case.xml", xml);
+    step(gencase_args(s, c, dir));
+    const double t = case_tmax(s, c);
+    note_run_target(dir, fingerprint, RunTarget{t > 0 ? std::optional<double>(t) : std::nullopt});
+    step(run_args(s, c, dir, threads));
 }
 
 // The run must have ended "finished" (an interrupted or blown-up run is no result).
@@ -230,10 +266,7 @@ void run_breaking(const Study& s, const fs::path& outdir, const CaseSpec& c, int
     xml_load_for_case(doc, breaking_base);
     const auto removed = strip_floating_bodies(doc, breaking_base.string());
     std::cout << "campaign: " << removed.size() << " floating bodies removed for the breaking-point case" << std::endl;
-    if (doc.SaveFile((dir / "case.xml").c_str()) != tinyxml2::XML_SUCCESS)
-        throw RunError((dir / "case.xml").string() + ": cannot write");
-    step(gencase_args(s, c, dir));
-    step(run_args(s, c, dir, threads));
+    make_and_run(s, c, dir, doc, threads);
     finished_run(dir / "case");
     step(post_args(c, dir));
     std::cout << "campaign: X_b = " << format_number(breaking_xb(dir)) << " m" << std::endl;
@@ -269,10 +302,7 @@ void run_boulder(const Study& s, const fs::path& outdir, const CaseSpec& c, int 
     std::cout << "campaign: X_b = " << format_number(xb) << " m, X_B0 = " << format_number(xb0) << " m, boulder "
               << p.boulder.name << " as mkbound " << mk << ", mass " << format_number(boulder_pose(p).mass)
               << (p.dim == 2 ? " kg/m" : " kg") << std::endl;
-    if (doc.SaveFile((dir / "case.xml").c_str()) != tinyxml2::XML_SUCCESS)
-        throw RunError((dir / "case.xml").string() + ": cannot write");
-    step(gencase_args(s, c, dir));
-    step(run_args(s, c, dir, threads));
+    make_and_run(s, c, dir, doc, threads);
     json summary = finished_run(dir / "case");
     step(post_args(c, dir));
     FloatingRow row = read_floating_row(dir / "floating_summary.csv");
@@ -284,8 +314,8 @@ void run_boulder(const Study& s, const fs::path& outdir, const CaseSpec& c, int 
         t = std::min(settle, t + std::sqrt(c.scale));
         std::cout << "campaign: the boulder still moves (" << format_number(row.final_speed) << " m/s): on to t = "
                   << format_number(t) << " s" << std::endl;
-        step({"run", (dir / "case").string(), "--threads", std::to_string(threads), "--no-vtk", "--restart", "--tmax",
-              format_number(t)});
+        note_run_target(dir, case_fingerprint(s, c), RunTarget{t});
+        step(restart_args(dir, threads, t));
         summary = finished_run(dir / "case");
         step(post_args(c, dir));
         row = read_floating_row(dir / "floating_summary.csv");
@@ -417,10 +447,15 @@ int run_case(const Study& s, const fs::path& outdir, const CaseSpec& c, int thre
         else run_boulder(s, outdir, c, threads);
         // Last: DONE says everything above finished and checked out.
         write_text_atomic(dir / kDone, json{{"fingerprint", case_fingerprint(s, c)}, {"finished_utc", utc_now()}}.dump() + "\n");
+        forget_run(dir);
         fs::remove(dir / kRunning, ec);
         std::cout << "campaign: case " << c.id << " done " << utc_now() << std::endl;
         return 0;
     } catch (const std::exception& e) {
+        // An interruption or a full disk: the next attempt goes on from the checkpoint.
+        // Any other failure (a blow-up, bad input): it starts afresh.
+        const auto* failed = dynamic_cast<const StepFailed*>(&e);
+        if (!failed || !run_can_go_on(failed->status)) forget_run(dir);
         write_text_atomic(dir / kFailed, std::string(e.what()) + "\n");
         fs::remove(dir / kRunning, ec);
         std::cout << "campaign: case " << c.id << " failed: " << e.what() << std::endl;
@@ -437,6 +472,9 @@ std::vector<std::string> describe_case(const Study& s, const fs::path& outdir, c
                       s.boulders[c.boulder_index].name + " differs from it only in W)");
         return out;
     }
+    if (fs::exists(dir / kResume))
+        out.push_back("(" + (dir / kResume).string() + " is there: if case.xml and the inputs are as then, `surge run " +
+                      (dir / "case").string() + " --restart` goes on from its checkpoint instead of gencase and run)");
     if (c.kind == CaseSpec::Kind::Breaking) {
         out.push_back(c.scale == 1 ? "cp " + shell_quote(s.basecase.string()) + " " + shell_quote(base_xml(outdir, c).string())
                                    : command_line(exe, scale_args(s, c, outdir)));

@@ -2,12 +2,15 @@
 # A stand-in for the surge tools that `surge campaign` runs (SURGE_EXE=this script), so the
 # campaign's tests run in seconds. It writes what each tool would, with known values:
 #   scale BASE S -o OUT        copies BASE to OUT
-#   gencase XML OUTDIR [--dp]  OUTDIR/case.xml (the XML it was given) and OUTDIR/args
-#   run CASEDIR ...            CASEDIR/out/run_summary.json: finished, wall_seconds 1.5, at t = --tmax (or 1)
+#   gencase XML OUTDIR [--dp]  OUTDIR/case.xml (the XML it was given), OUTDIR/case.h5 and OUTDIR/args
+#   run CASEDIR ...            CASEDIR/out/run_summary.json: finished, wall_seconds 1.5, at t = --tmax (or 1);
+#                              CASEDIR/out/checkpoint.h5 (refuses --restart without one, as surge run)
 #   post breaking CASEDIR -o F {"xb": 2.0 x S, "tb": 1.0}, S read from .../scale_S/...
 #                              (x $FAKE_SURGE_XB_FACTOR at scales other than 1 when set)
 #   post floating CASEDIR -o F one body, dx = 0.05 m, mode sliding, stopped (final speed 0)
-# FAKE_SURGE_FAIL=TEXT: `run` fails (status 3, run_summary "failed") when CASEDIR contains TEXT.
+# FAKE_SURGE_FAIL=TEXT: `run` fails (status 1, run_summary "failed") when CASEDIR contains TEXT.
+# FAKE_SURGE_INTERRUPT=TEXT: `run` stops as on SIGINT (status 130, run_summary "interrupted",
+# a checkpoint written) when its command line (run CASEDIR ARGS) contains TEXT.
 # FAKE_SURGE_MOVING=TEXT: `post floating` says the body still moves (4 mm/s) when CASEDIR
 # contains TEXT.
 # FAKE_SURGE_LOG=FILE: every call is appended to FILE (one line each).
@@ -21,15 +24,26 @@ case "$1" in
   gencase)
     mkdir -p "$3"
     cp "$2" "$3/case.xml"
+    echo fake > "$3/case.h5"
     echo "${*:4}" > "$3/gencase_args" ;;
   run)
     casedir="$2"
     mkdir -p "$casedir/out"
     echo "${*:3}" > "$casedir/run_args"
+    if [[ " ${*:3} " == *" --restart "* ]] && [ ! -f "$casedir/out/checkpoint.h5" ]; then
+      echo "fake run: $casedir/out/checkpoint.h5: no checkpoint to restart from" >&2
+      exit 1
+    fi
+    echo fake > "$casedir/out/checkpoint.h5"
     if [ -n "${FAKE_SURGE_FAIL:-}" ] && [[ "$casedir" == *"$FAKE_SURGE_FAIL"* ]]; then
       echo '{"status": "failed", "message": "fake blow-up", "wall_seconds": 0.5}' > "$casedir/out/run_summary.json"
       echo "fake run: blow-up in $casedir" >&2
-      exit 3
+      exit 1
+    fi
+    if [ -n "${FAKE_SURGE_INTERRUPT:-}" ] && [[ "$*" == *"$FAKE_SURGE_INTERRUPT"* ]]; then
+      echo '{"status": "interrupted", "message": "fake SIGINT", "wall_seconds": 0.5}' > "$casedir/out/run_summary.json"
+      echo "fake run: interrupted in $casedir" >&2
+      exit 130
     fi
     t=$(echo "${*:3}" | sed -n 's/.*--tmax \([0-9.eE+-]*\).*/\1/p')
     echo "{\"status\": \"finished\", \"message\": \"fake\", \"wall_seconds\": 1.5, \"simulated_seconds\": ${t:-1}}" > "$casedir/out/run_summary.json" ;;

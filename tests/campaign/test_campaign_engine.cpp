@@ -49,6 +49,7 @@ protected:
         setenv("SURGE_EXE", (surge::test::source_dir() / "tests" / "campaign" / "fake_surge.sh").c_str(), 1);
         setenv("FAKE_SURGE_LOG", calls.c_str(), 1);
         unsetenv("FAKE_SURGE_FAIL");
+        unsetenv("FAKE_SURGE_INTERRUPT");
         unsetenv("FAKE_SURGE_MOVING");
         unsetenv("FAKE_SURGE_XB_FACTOR");
     }
@@ -57,6 +58,7 @@ protected:
         unsetenv("SURGE_EXE");
         unsetenv("FAKE_SURGE_LOG");
         unsetenv("FAKE_SURGE_FAIL");
+        unsetenv("FAKE_SURGE_INTERRUPT");
         unsetenv("FAKE_SURGE_MOVING");
     }
     void write_study(const std::string& positions, const std::string& run, const std::string& more_boulders = "") {
@@ -152,7 +154,7 @@ TEST_F(Campaign, FailingCaseIsReportedWithItsLogWhileOthersFinish) {
     const auto r = campaign("--jobs 2");
     EXPECT_EQ(r.exit_code, 1) << r.output;
     const fs::path log = dir / "scale_1" / "B112_r1" / "case.log";
-    EXPECT_NE(r.output.find("campaign:   scale_1/B112_r1: surge run exited with status 3 (log: " + log.string() + ")"),
+    EXPECT_NE(r.output.find("campaign:   scale_1/B112_r1: surge run exited with status 1 (log: " + log.string() + ")"),
               std::string::npos) << r.output;
     EXPECT_NE(slurp(log).find("fake run: blow-up"), std::string::npos);
     EXPECT_TRUE(fs::exists(dir / "scale_1" / "B112_r1" / "FAILED"));
@@ -167,6 +169,71 @@ TEST_F(Campaign, FailingCaseIsReportedWithItsLogWhileOthersFinish) {
     ASSERT_EQ(campaign("--jobs 2").exit_code, 0);
     EXPECT_EQ(count_lines(calls), before + 3);
     EXPECT_EQ(lines(slurp(dir / "results.csv")).size(), 9u);
+}
+
+// An interrupted run (Ctrl-C, Slurm's time limit, the machine going down) goes on from its
+// checkpoint when the campaign runs again: no gencase, `run --restart` to the time it was
+// going to. A blow-up starts afresh (the test above: gencase, run, post again).
+TEST_F(Campaign, InterruptedCaseGoesOnFromItsCheckpoint) {
+    setenv("FAKE_SURGE_INTERRUPT", "scale_1/B112_r1/", 1);
+    const auto r = campaign();
+    EXPECT_EQ(r.exit_code, 1) << r.output;
+    const fs::path c = dir / "scale_1" / "B112_r1";
+    EXPECT_NE(r.output.find("scale_1/B112_r1: surge run exited with status 130"), std::string::npos) << r.output;
+    EXPECT_TRUE(fs::exists(c / "FAILED"));
+    EXPECT_NE(slurp(c / "RESUME").find("\"tmax\":2.0"), std::string::npos) << slurp(c / "RESUME");
+    unsetenv("FAKE_SURGE_INTERRUPT");
+    const auto dry = campaign("--dry-run");
+    EXPECT_NE(dry.output.find((c / "RESUME").string() + " is there"), std::string::npos) << dry.output;
+    const std::size_t before = count_lines(calls);
+    const auto again = campaign();
+    ASSERT_EQ(again.exit_code, 0) << again.output;
+    const auto calls_now = lines(slurp(calls));
+    ASSERT_EQ(calls_now.size(), before + 2) << slurp(calls);
+    EXPECT_EQ(calls_now[before], "run " + (c / "case").string() + " --threads " +
+                                     std::to_string(surge::campaign::available_cores()) + " --no-vtk --restart --tmax 2");
+    EXPECT_EQ(calls_now[before + 1], "post floating " + (c / "case").string() + " -o " + (c / "floating_summary.csv").string());
+    EXPECT_NE(slurp(c / "case.log").find("its last run was interrupted: on from " + (c / "case" / "out" / "checkpoint.h5").string()),
+              std::string::npos) << slurp(c / "case.log");
+    EXPECT_TRUE(fs::exists(c / "DONE"));
+    EXPECT_FALSE(fs::exists(c / "RESUME"));
+    EXPECT_EQ(row("B112", "1", "1")[4], "0.05");
+}
+
+// Interrupted while it ran on after boulder_tmax: it goes on to the time that step was going
+// to, then on as the first attempt would have.
+TEST_F(Campaign, InterruptedSettleRunGoesOnToItsOwnTime) {
+    write_study("<positions ratios=\"0.95 1.0\"/>", "<run breaking_tmax=\"3\" boulder_tmax=\"2\" settle_tmax=\"4\"/>");
+    setenv("FAKE_SURGE_MOVING", "scale_1/B112_r1/", 1);
+    setenv("FAKE_SURGE_INTERRUPT", "--no-vtk --restart --tmax 3", 1);
+    EXPECT_EQ(campaign().exit_code, 1);
+    const fs::path c = dir / "scale_1" / "B112_r1";
+    EXPECT_NE(slurp(c / "RESUME").find("\"tmax\":3.0"), std::string::npos) << slurp(c / "RESUME");
+    unsetenv("FAKE_SURGE_INTERRUPT");
+    const std::size_t before = count_lines(calls);
+    ASSERT_EQ(campaign().exit_code, 0);
+    const auto calls_now = lines(slurp(calls));
+    ASSERT_EQ(calls_now.size(), before + 4) << slurp(calls);
+    const std::string run = "run " + (c / "case").string() + " --threads " + std::to_string(surge::campaign::available_cores()) +
+                            " --no-vtk --restart --tmax ";
+    EXPECT_EQ(calls_now[before], run + "3");
+    EXPECT_EQ(calls_now[before + 2], run + "4");
+    EXPECT_EQ(row("B112", "1", "1")[9], "yes");
+}
+
+// A case whose inputs changed since it was interrupted starts afresh.
+TEST_F(Campaign, InterruptedCaseWithOtherInputsStartsAfresh) {
+    setenv("FAKE_SURGE_INTERRUPT", "scale_1/B112_r1/", 1);
+    EXPECT_EQ(campaign().exit_code, 1);
+    unsetenv("FAKE_SURGE_INTERRUPT");
+    write_study("<positions ratios=\"0.95 1.0\"/>", "<run breaking_tmax=\"3\" boulder_tmax=\"2.5\"/>");
+    const std::size_t before = count_lines(calls);
+    ASSERT_EQ(campaign().exit_code, 0);
+    const std::string log = slurp(calls).substr(0);
+    const fs::path c = dir / "scale_1" / "B112_r1";
+    EXPECT_EQ(log.find("--restart"), std::string::npos) << log;
+    EXPECT_NE(log.find("gencase " + (c / "case.xml").string()), std::string::npos);
+    EXPECT_EQ(count_lines(calls), before + 8u * 3);  // every boulder case afresh: gencase, run, post
 }
 
 TEST_F(Campaign, FailedBreakingCaseFailsItsBoulderCasesOnly) {
