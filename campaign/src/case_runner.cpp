@@ -5,6 +5,7 @@
 #include "surge/campaign/subprocess.hpp"
 #include "surge/core/clock.hpp"
 #include "surge/core/errors.hpp"
+#include "surge/core/exit_codes.hpp"
 #include "surge/core/staging.hpp"
 #include "resume.hpp"
 #include "xml_util.hpp"
@@ -139,14 +140,20 @@ std::vector<std::string> restart_args(const fs::path& dir, int threads, const st
     return a;
 }
 
+// RESUME for a run of the case to tmax.
+NotedRun run_note(const Study& s, const CaseSpec& c, std::optional<double> tmax) {
+    return NotedRun{case_fingerprint(s, c), s.settle_tmax, RunTarget{tmax}};
+}
+
 // case.xml written, gencase, run to the case's time; or, when the case's last run was
 // interrupted, that run continued from its checkpoint to where it was going (resume.hpp).
 void make_and_run(const Study& s, const CaseSpec& c, const fs::path& dir, const tinyxml2::XMLDocument& doc, int threads) {
     tinyxml2::XMLPrinter printer;  // what XMLDocument::SaveFile writes
     doc.Print(&printer);
     const std::string xml(printer.CStr(), static_cast<std::size_t>(printer.CStrSize() - 1));
-    const std::string fingerprint = case_fingerprint(s, c);
-    if (const auto target = interrupted_run(dir, fingerprint, xml)) {
+    const double t = case_tmax(s, c);
+    const NotedRun first = run_note(s, c, t > 0 ? std::optional<double>(t) : std::nullopt);
+    if (const auto target = interrupted_run(dir, first, xml)) {
         std::cout << "campaign: its last run was interrupted: on from " << (dir / "case" / "out" / "checkpoint.h5").string()
                   << std::endl;
         step(restart_args(dir, threads, target->tmax));
@@ -155,8 +162,7 @@ void make_and_run(const Study& s, const CaseSpec& c, const fs::path& dir, const 
     forget_run(dir);
     write_text_atomic(dir / "case.xml", xml);
     step(gencase_args(s, c, dir));
-    const double t = case_tmax(s, c);
-    note_run_target(dir, fingerprint, RunTarget{t > 0 ? std::optional<double>(t) : std::nullopt});
+    note_run(dir, first);
     step(run_args(s, c, dir, threads));
 }
 
@@ -314,7 +320,7 @@ void run_boulder(const Study& s, const fs::path& outdir, const CaseSpec& c, int 
         t = std::min(settle, t + std::sqrt(c.scale));
         std::cout << "campaign: the boulder still moves (" << format_number(row.final_speed) << " m/s): on to t = "
                   << format_number(t) << " s" << std::endl;
-        note_run_target(dir, case_fingerprint(s, c), RunTarget{t});
+        note_run(dir, run_note(s, c, t));
         step(restart_args(dir, threads, t));
         summary = finished_run(dir / "case");
         step(post_args(c, dir));
@@ -455,7 +461,7 @@ int run_case(const Study& s, const fs::path& outdir, const CaseSpec& c, int thre
         // An interruption or a full disk: the next attempt goes on from the checkpoint.
         // Any other failure (a blow-up, bad input): it starts afresh.
         const auto* failed = dynamic_cast<const StepFailed*>(&e);
-        if (!failed || !run_can_go_on(failed->status)) forget_run(dir);
+        if (!run_can_go_on(failed ? failed->status : exit_code::of(e))) forget_run(dir);
         write_text_atomic(dir / kFailed, std::string(e.what()) + "\n");
         fs::remove(dir / kRunning, ec);
         std::cout << "campaign: case " << c.id << " failed: " << e.what() << std::endl;
@@ -472,9 +478,10 @@ std::vector<std::string> describe_case(const Study& s, const fs::path& outdir, c
                       s.boulders[c.boulder_index].name + " differs from it only in W)");
         return out;
     }
-    if (fs::exists(dir / kResume))
-        out.push_back("(" + (dir / kResume).string() + " is there: if case.xml and the inputs are as then, `surge run " +
-                      (dir / "case").string() + " --restart` goes on from its checkpoint instead of gencase and run)");
+    if (const auto noted = noted_run(dir))
+        out.push_back("(" + (dir / kResume).string() + " is there: if case.xml and the inputs are as then, " +
+                      command_line(exe, restart_args(dir, threads, noted->target.tmax)) +
+                      " goes on from its checkpoint instead of gencase and run)");
     if (c.kind == CaseSpec::Kind::Breaking) {
         out.push_back(c.scale == 1 ? "cp " + shell_quote(s.basecase.string()) + " " + shell_quote(base_xml(outdir, c).string())
                                    : command_line(exe, scale_args(s, c, outdir)));

@@ -10,7 +10,8 @@
 #   post floating CASEDIR -o F one body, dx = 0.05 m, mode sliding, stopped (final speed 0)
 # FAKE_SURGE_FAIL=TEXT: `run` fails (status 1, run_summary "failed") when CASEDIR contains TEXT.
 # FAKE_SURGE_INTERRUPT=TEXT: `run` stops as on SIGINT (status 130, run_summary "interrupted",
-# a checkpoint written) when its command line (run CASEDIR ARGS) contains TEXT.
+# a checkpoint written) when its command line (run CASEDIR ARGS) contains TEXT; with
+# FAKE_SURGE_INTERRUPT_STATUS=N it exits with N instead (139: as if SIGSEGV had killed it).
 # FAKE_SURGE_MOVING=TEXT: `post floating` says the body still moves (4 mm/s) when CASEDIR
 # contains TEXT.
 # FAKE_SURGE_LOG=FILE: every call is appended to FILE (one line each).
@@ -43,7 +44,7 @@ case "$1" in
     if [ -n "${FAKE_SURGE_INTERRUPT:-}" ] && [[ "$*" == *"$FAKE_SURGE_INTERRUPT"* ]]; then
       echo '{"status": "interrupted", "message": "fake SIGINT", "wall_seconds": 0.5}' > "$casedir/out/run_summary.json"
       echo "fake run: interrupted in $casedir" >&2
-      exit 130
+      exit "${FAKE_SURGE_INTERRUPT_STATUS:-130}"
     fi
     t=$(echo "${*:3}" | sed -n 's/.*--tmax \([0-9.eE+-]*\).*/\1/p')
     echo "{\"status\": \"finished\", \"message\": \"fake\", \"wall_seconds\": 1.5, \"simulated_seconds\": ${t:-1}}" > "$casedir/out/run_summary.json" ;;

@@ -50,6 +50,7 @@ protected:
         setenv("FAKE_SURGE_LOG", calls.c_str(), 1);
         unsetenv("FAKE_SURGE_FAIL");
         unsetenv("FAKE_SURGE_INTERRUPT");
+        unsetenv("FAKE_SURGE_INTERRUPT_STATUS");
         unsetenv("FAKE_SURGE_MOVING");
         unsetenv("FAKE_SURGE_XB_FACTOR");
     }
@@ -59,6 +60,7 @@ protected:
         unsetenv("FAKE_SURGE_LOG");
         unsetenv("FAKE_SURGE_FAIL");
         unsetenv("FAKE_SURGE_INTERRUPT");
+        unsetenv("FAKE_SURGE_INTERRUPT_STATUS");
         unsetenv("FAKE_SURGE_MOVING");
     }
     void write_study(const std::string& positions, const std::string& run, const std::string& more_boulders = "") {
@@ -185,6 +187,10 @@ TEST_F(Campaign, InterruptedCaseGoesOnFromItsCheckpoint) {
     unsetenv("FAKE_SURGE_INTERRUPT");
     const auto dry = campaign("--dry-run");
     EXPECT_NE(dry.output.find((c / "RESUME").string() + " is there"), std::string::npos) << dry.output;
+    EXPECT_NE(dry.output.find("run " + (c / "case").string() + " --threads " +
+                              std::to_string(surge::campaign::available_cores()) + " --no-vtk --restart --tmax 2 goes on"),
+              std::string::npos)
+        << dry.output;
     const std::size_t before = count_lines(calls);
     const auto again = campaign();
     ASSERT_EQ(again.exit_code, 0) << again.output;
@@ -229,11 +235,77 @@ TEST_F(Campaign, InterruptedCaseWithOtherInputsStartsAfresh) {
     write_study("<positions ratios=\"0.95 1.0\"/>", "<run breaking_tmax=\"3\" boulder_tmax=\"2.5\"/>");
     const std::size_t before = count_lines(calls);
     ASSERT_EQ(campaign().exit_code, 0);
-    const std::string log = slurp(calls).substr(0);
+    const std::string log = slurp(calls);
     const fs::path c = dir / "scale_1" / "B112_r1";
     EXPECT_EQ(log.find("--restart"), std::string::npos) << log;
     EXPECT_NE(log.find("gencase " + (c / "case.xml").string()), std::string::npos);
     EXPECT_EQ(count_lines(calls), before + 8u * 3);  // every boulder case afresh: gencase, run, post
+}
+
+// The same inputs but another case.xml: the boulder placed from a breaking point found again
+// elsewhere (breaking.json rewritten) starts afresh.
+TEST_F(Campaign, InterruptedCaseOfABoulderPlacedElsewhereStartsAfresh) {
+    setenv("FAKE_SURGE_INTERRUPT", "scale_1/B112_r1/", 1);
+    EXPECT_EQ(campaign().exit_code, 1);
+    unsetenv("FAKE_SURGE_INTERRUPT");
+    surge::test::write_file(dir / "scale_1" / "breaking" / "breaking.json", "{\"xb\": 2.1, \"tb\": 1.0}\n");
+    const std::size_t before = count_lines(calls);
+    ASSERT_EQ(campaign().exit_code, 0);
+    const std::string log = slurp(calls);
+    EXPECT_EQ(log.find("--restart"), std::string::npos) << log;
+    EXPECT_EQ(count_lines(calls), before + 4u * 3);  // scale 1's four boulder cases afresh, placed from 2.1 m
+    EXPECT_EQ(row("B112", "1", "1")[3], "2.1");
+}
+
+// Another settle_tmax decides how far a boulder still moving runs on: afresh.
+TEST_F(Campaign, InterruptedSettleRunWithAnotherSettleTmaxStartsAfresh) {
+    write_study("<positions ratios=\"0.95 1.0\"/>", "<run breaking_tmax=\"3\" boulder_tmax=\"2\" settle_tmax=\"4\"/>");
+    setenv("FAKE_SURGE_MOVING", "scale_1/B112_r1/", 1);
+    setenv("FAKE_SURGE_INTERRUPT", "--no-vtk --restart --tmax 3", 1);
+    EXPECT_EQ(campaign().exit_code, 1);
+    unsetenv("FAKE_SURGE_INTERRUPT");
+    write_study("<positions ratios=\"0.95 1.0\"/>", "<run breaking_tmax=\"3\" boulder_tmax=\"2\" settle_tmax=\"2.5\"/>");
+    const std::size_t before = count_lines(calls);
+    ASSERT_EQ(campaign().exit_code, 0);
+    const auto calls_now = lines(slurp(calls));
+    const fs::path c = dir / "scale_1" / "B112_r1";
+    ASSERT_EQ(calls_now.size(), before + 5) << slurp(calls);  // gencase, run, post, run on to 2.5, post
+    EXPECT_EQ(calls_now[before], "gencase " + (c / "case.xml").string() + " " + (c / "case").string());
+    EXPECT_EQ(calls_now[before + 3], "run " + (c / "case").string() + " --threads " +
+                                         std::to_string(surge::campaign::available_cores()) + " --no-vtk --restart --tmax 2.5");
+}
+
+// The first run does not depend on settle_tmax: interrupted there, it goes on whatever
+// settle_tmax is now, and runs on after it as the new one says.
+TEST_F(Campaign, InterruptedFirstRunGoesOnUnderAnotherSettleTmax) {
+    write_study("<positions ratios=\"0.95 1.0\"/>", "<run breaking_tmax=\"3\" boulder_tmax=\"2\" settle_tmax=\"4\"/>");
+    setenv("FAKE_SURGE_MOVING", "scale_1/B112_r1/", 1);
+    setenv("FAKE_SURGE_INTERRUPT", "scale_1/B112_r1/case --threads", 1);
+    EXPECT_EQ(campaign().exit_code, 1);
+    unsetenv("FAKE_SURGE_INTERRUPT");
+    write_study("<positions ratios=\"0.95 1.0\"/>", "<run breaking_tmax=\"3\" boulder_tmax=\"2\" settle_tmax=\"2.5\"/>");
+    const std::size_t before = count_lines(calls);
+    ASSERT_EQ(campaign().exit_code, 0);
+    const auto calls_now = lines(slurp(calls));
+    const std::string run = "run " + (dir / "scale_1" / "B112_r1" / "case").string() + " --threads " +
+                            std::to_string(surge::campaign::available_cores()) + " --no-vtk --restart --tmax ";
+    ASSERT_EQ(calls_now.size(), before + 4) << slurp(calls);  // on to 2, post, run on to 2.5, post
+    EXPECT_EQ(calls_now[before], run + "2");
+    EXPECT_EQ(calls_now[before + 2], run + "2.5");
+}
+
+// A run killed by a crash (SIGSEGV: 128 + 11) is a failure, not an interruption: afresh.
+TEST_F(Campaign, CrashedRunStartsAfresh) {
+    setenv("FAKE_SURGE_INTERRUPT", "scale_1/B112_r1/", 1);
+    setenv("FAKE_SURGE_INTERRUPT_STATUS", "139", 1);
+    EXPECT_EQ(campaign().exit_code, 1);
+    EXPECT_FALSE(fs::exists(dir / "scale_1" / "B112_r1" / "RESUME"));
+    unsetenv("FAKE_SURGE_INTERRUPT");
+    unsetenv("FAKE_SURGE_INTERRUPT_STATUS");
+    const std::size_t before = count_lines(calls);
+    ASSERT_EQ(campaign().exit_code, 0);
+    EXPECT_EQ(count_lines(calls), before + 3);  // gencase, run, post
+    EXPECT_EQ(slurp(calls).find("--restart"), std::string::npos);
 }
 
 TEST_F(Campaign, FailedBreakingCaseFailsItsBoulderCasesOnly) {
