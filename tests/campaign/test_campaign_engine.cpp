@@ -74,6 +74,21 @@ protected:
     surge::test::CommandResult campaign(const std::string& extra = "") {
         return surge::test::run_surge("campaign " + study.string() + " -o " + dir.string() + " --no-plot " + extra);
     }
+    // A first campaign whose `run` stops as on SIGINT where its command line holds text
+    // (fake_surge.sh), with status (130 by default) as its exit status.
+    void interrupted_campaign(const std::string& text, const char* status = nullptr) {
+        setenv("FAKE_SURGE_INTERRUPT", text.c_str(), 1);
+        if (status) setenv("FAKE_SURGE_INTERRUPT_STATUS", status, 1);
+        const auto r = campaign();
+        unsetenv("FAKE_SURGE_INTERRUPT");
+        unsetenv("FAKE_SURGE_INTERRUPT_STATUS");
+        EXPECT_EQ(r.exit_code, 1) << r.output;
+    }
+    // The call line of `surge run CASE --restart --tmax T` as the campaign makes it.
+    static std::string restart_call(const fs::path& casedir, const std::string& tmax) {
+        return "run " + casedir.string() + " --threads " + std::to_string(surge::campaign::available_cores()) +
+               " --no-vtk --restart --tmax " + tmax;
+    }
     // The results.csv row of a boulder, scale and ratio (cells), empty when absent.
     std::vector<std::string> row(const std::string& b, const std::string& s, const std::string& r) {
         for (const std::string& l : lines(slurp(dir / "results.csv"))) {
@@ -179,25 +194,21 @@ TEST_F(Campaign, FailingCaseIsReportedWithItsLogWhileOthersFinish) {
 TEST_F(Campaign, InterruptedCaseGoesOnFromItsCheckpoint) {
     setenv("FAKE_SURGE_INTERRUPT", "scale_1/B112_r1/", 1);
     const auto r = campaign();
+    unsetenv("FAKE_SURGE_INTERRUPT");
     EXPECT_EQ(r.exit_code, 1) << r.output;
     const fs::path c = dir / "scale_1" / "B112_r1";
     EXPECT_NE(r.output.find("scale_1/B112_r1: surge run exited with status 130"), std::string::npos) << r.output;
     EXPECT_TRUE(fs::exists(c / "FAILED"));
     EXPECT_NE(slurp(c / "RESUME").find("\"tmax\":2.0"), std::string::npos) << slurp(c / "RESUME");
-    unsetenv("FAKE_SURGE_INTERRUPT");
     const auto dry = campaign("--dry-run");
     EXPECT_NE(dry.output.find((c / "RESUME").string() + " is there"), std::string::npos) << dry.output;
-    EXPECT_NE(dry.output.find("run " + (c / "case").string() + " --threads " +
-                              std::to_string(surge::campaign::available_cores()) + " --no-vtk --restart --tmax 2 goes on"),
-              std::string::npos)
-        << dry.output;
+    EXPECT_NE(dry.output.find(restart_call(c / "case", "2") + " goes on"), std::string::npos) << dry.output;
     const std::size_t before = count_lines(calls);
     const auto again = campaign();
     ASSERT_EQ(again.exit_code, 0) << again.output;
     const auto calls_now = lines(slurp(calls));
     ASSERT_EQ(calls_now.size(), before + 2) << slurp(calls);
-    EXPECT_EQ(calls_now[before], "run " + (c / "case").string() + " --threads " +
-                                     std::to_string(surge::campaign::available_cores()) + " --no-vtk --restart --tmax 2");
+    EXPECT_EQ(calls_now[before], restart_call(c / "case", "2"));
     EXPECT_EQ(calls_now[before + 1], "post floating " + (c / "case").string() + " -o " + (c / "floating_summary.csv").string());
     EXPECT_NE(slurp(c / "case.log").find("its last run was interrupted: on from " + (c / "case" / "out" / "checkpoint.h5").string()),
               std::string::npos) << slurp(c / "case.log");
@@ -206,102 +217,82 @@ TEST_F(Campaign, InterruptedCaseGoesOnFromItsCheckpoint) {
     EXPECT_EQ(row("B112", "1", "1")[4], "0.05");
 }
 
+// With settle_tmax: a boulder still moving at boulder_tmax (2 s) runs on to 3 and 4 s. Its
+// cases, interrupted (`interrupt`: the fake's FAKE_SURGE_INTERRUPT) and run again under
+// settle_tmax `then` (s): the calls of the second campaign for scale_1/B112_r1.
+class SettleCampaign : public Campaign {
+protected:
+    fs::path c = dir / "scale_1" / "B112_r1";
+    std::vector<std::string> second_calls(const std::string& interrupt, const std::string& then) {
+        write_study("<positions ratios=\"0.95 1.0\"/>", "<run breaking_tmax=\"3\" boulder_tmax=\"2\" settle_tmax=\"4\"/>");
+        setenv("FAKE_SURGE_MOVING", "scale_1/B112_r1/", 1);
+        interrupted_campaign(interrupt);
+        noted = slurp(c / "RESUME");
+        write_study("<positions ratios=\"0.95 1.0\"/>",
+                    "<run breaking_tmax=\"3\" boulder_tmax=\"2\" settle_tmax=\"" + then + "\"/>");
+        const std::size_t before = count_lines(calls);
+        EXPECT_EQ(campaign().exit_code, 0);
+        const auto all = lines(slurp(calls));
+        return {all.begin() + static_cast<long>(before), all.end()};
+    }
+    std::string noted;  // RESUME after the first campaign
+};
+
 // Interrupted while it ran on after boulder_tmax: it goes on to the time that step was going
 // to, then on as the first attempt would have.
-TEST_F(Campaign, InterruptedSettleRunGoesOnToItsOwnTime) {
-    write_study("<positions ratios=\"0.95 1.0\"/>", "<run breaking_tmax=\"3\" boulder_tmax=\"2\" settle_tmax=\"4\"/>");
-    setenv("FAKE_SURGE_MOVING", "scale_1/B112_r1/", 1);
-    setenv("FAKE_SURGE_INTERRUPT", "--no-vtk --restart --tmax 3", 1);
-    EXPECT_EQ(campaign().exit_code, 1);
-    const fs::path c = dir / "scale_1" / "B112_r1";
-    EXPECT_NE(slurp(c / "RESUME").find("\"tmax\":3.0"), std::string::npos) << slurp(c / "RESUME");
-    unsetenv("FAKE_SURGE_INTERRUPT");
-    const std::size_t before = count_lines(calls);
-    ASSERT_EQ(campaign().exit_code, 0);
-    const auto calls_now = lines(slurp(calls));
-    ASSERT_EQ(calls_now.size(), before + 4) << slurp(calls);
-    const std::string run = "run " + (c / "case").string() + " --threads " + std::to_string(surge::campaign::available_cores()) +
-                            " --no-vtk --restart --tmax ";
-    EXPECT_EQ(calls_now[before], run + "3");
-    EXPECT_EQ(calls_now[before + 2], run + "4");
+TEST_F(SettleCampaign, InterruptedSettleRunGoesOnToItsOwnTime) {
+    const auto calls_now = second_calls("--no-vtk --restart --tmax 3", "4");
+    EXPECT_NE(noted.find("\"tmax\":3.0"), std::string::npos) << noted;
+    ASSERT_EQ(calls_now.size(), 4u) << slurp(calls);
+    EXPECT_EQ(calls_now[0], restart_call(c / "case", "3"));
+    EXPECT_EQ(calls_now[2], restart_call(c / "case", "4"));
     EXPECT_EQ(row("B112", "1", "1")[9], "yes");
 }
 
-// A case whose inputs changed since it was interrupted starts afresh.
-TEST_F(Campaign, InterruptedCaseWithOtherInputsStartsAfresh) {
-    setenv("FAKE_SURGE_INTERRUPT", "scale_1/B112_r1/", 1);
-    EXPECT_EQ(campaign().exit_code, 1);
-    unsetenv("FAKE_SURGE_INTERRUPT");
-    write_study("<positions ratios=\"0.95 1.0\"/>", "<run breaking_tmax=\"3\" boulder_tmax=\"2.5\"/>");
-    const std::size_t before = count_lines(calls);
-    ASSERT_EQ(campaign().exit_code, 0);
-    const std::string log = slurp(calls);
-    const fs::path c = dir / "scale_1" / "B112_r1";
-    EXPECT_EQ(log.find("--restart"), std::string::npos) << log;
-    EXPECT_NE(log.find("gencase " + (c / "case.xml").string()), std::string::npos);
-    EXPECT_EQ(count_lines(calls), before + 8u * 3);  // every boulder case afresh: gencase, run, post
-}
-
-// The same inputs but another case.xml: the boulder placed from a breaking point found again
-// elsewhere (breaking.json rewritten) starts afresh.
-TEST_F(Campaign, InterruptedCaseOfABoulderPlacedElsewhereStartsAfresh) {
-    setenv("FAKE_SURGE_INTERRUPT", "scale_1/B112_r1/", 1);
-    EXPECT_EQ(campaign().exit_code, 1);
-    unsetenv("FAKE_SURGE_INTERRUPT");
-    surge::test::write_file(dir / "scale_1" / "breaking" / "breaking.json", "{\"xb\": 2.1, \"tb\": 1.0}\n");
-    const std::size_t before = count_lines(calls);
-    ASSERT_EQ(campaign().exit_code, 0);
-    const std::string log = slurp(calls);
-    EXPECT_EQ(log.find("--restart"), std::string::npos) << log;
-    EXPECT_EQ(count_lines(calls), before + 4u * 3);  // scale 1's four boulder cases afresh, placed from 2.1 m
-    EXPECT_EQ(row("B112", "1", "1")[3], "2.1");
-}
-
 // Another settle_tmax decides how far a boulder still moving runs on: afresh.
-TEST_F(Campaign, InterruptedSettleRunWithAnotherSettleTmaxStartsAfresh) {
-    write_study("<positions ratios=\"0.95 1.0\"/>", "<run breaking_tmax=\"3\" boulder_tmax=\"2\" settle_tmax=\"4\"/>");
-    setenv("FAKE_SURGE_MOVING", "scale_1/B112_r1/", 1);
-    setenv("FAKE_SURGE_INTERRUPT", "--no-vtk --restart --tmax 3", 1);
-    EXPECT_EQ(campaign().exit_code, 1);
-    unsetenv("FAKE_SURGE_INTERRUPT");
-    write_study("<positions ratios=\"0.95 1.0\"/>", "<run breaking_tmax=\"3\" boulder_tmax=\"2\" settle_tmax=\"2.5\"/>");
-    const std::size_t before = count_lines(calls);
-    ASSERT_EQ(campaign().exit_code, 0);
-    const auto calls_now = lines(slurp(calls));
-    const fs::path c = dir / "scale_1" / "B112_r1";
-    ASSERT_EQ(calls_now.size(), before + 5) << slurp(calls);  // gencase, run, post, run on to 2.5, post
-    EXPECT_EQ(calls_now[before], "gencase " + (c / "case.xml").string() + " " + (c / "case").string());
-    EXPECT_EQ(calls_now[before + 3], "run " + (c / "case").string() + " --threads " +
-                                         std::to_string(surge::campaign::available_cores()) + " --no-vtk --restart --tmax 2.5");
+TEST_F(SettleCampaign, InterruptedSettleRunWithAnotherSettleTmaxStartsAfresh) {
+    const auto calls_now = second_calls("--no-vtk --restart --tmax 3", "2.5");
+    ASSERT_EQ(calls_now.size(), 5u) << slurp(calls);  // gencase, run, post, run on to 2.5, post
+    EXPECT_EQ(calls_now[0], "gencase " + (c / "case.xml").string() + " " + (c / "case").string());
+    EXPECT_EQ(calls_now[3], restart_call(c / "case", "2.5"));
 }
 
 // The first run does not depend on settle_tmax: interrupted there, it goes on whatever
 // settle_tmax is now, and runs on after it as the new one says.
-TEST_F(Campaign, InterruptedFirstRunGoesOnUnderAnotherSettleTmax) {
-    write_study("<positions ratios=\"0.95 1.0\"/>", "<run breaking_tmax=\"3\" boulder_tmax=\"2\" settle_tmax=\"4\"/>");
-    setenv("FAKE_SURGE_MOVING", "scale_1/B112_r1/", 1);
-    setenv("FAKE_SURGE_INTERRUPT", "scale_1/B112_r1/case --threads", 1);
-    EXPECT_EQ(campaign().exit_code, 1);
-    unsetenv("FAKE_SURGE_INTERRUPT");
-    write_study("<positions ratios=\"0.95 1.0\"/>", "<run breaking_tmax=\"3\" boulder_tmax=\"2\" settle_tmax=\"2.5\"/>");
-    const std::size_t before = count_lines(calls);
+TEST_F(SettleCampaign, InterruptedFirstRunGoesOnUnderAnotherSettleTmax) {
+    const auto calls_now = second_calls("scale_1/B112_r1/case --threads", "2.5");
+    ASSERT_EQ(calls_now.size(), 4u) << slurp(calls);  // on to 2, post, run on to 2.5, post
+    EXPECT_EQ(calls_now[0], restart_call(c / "case", "2"));
+    EXPECT_EQ(calls_now[2], restart_call(c / "case", "2.5"));
+}
+
+// A case whose inputs changed since it was interrupted starts afresh: another fingerprint
+// (boulder_tmax), or the same one but another case.xml (the boulder placed from a breaking
+// point found again elsewhere, breaking.json rewritten).
+TEST_F(Campaign, InterruptedCaseWithOtherInputsStartsAfresh) {
+    interrupted_campaign("scale_1/B112_r1/");
+    write_study("<positions ratios=\"0.95 1.0\"/>", "<run breaking_tmax=\"3\" boulder_tmax=\"2.5\"/>");
+    std::size_t before = count_lines(calls);
     ASSERT_EQ(campaign().exit_code, 0);
-    const auto calls_now = lines(slurp(calls));
-    const std::string run = "run " + (dir / "scale_1" / "B112_r1" / "case").string() + " --threads " +
-                            std::to_string(surge::campaign::available_cores()) + " --no-vtk --restart --tmax ";
-    ASSERT_EQ(calls_now.size(), before + 4) << slurp(calls);  // on to 2, post, run on to 2.5, post
-    EXPECT_EQ(calls_now[before], run + "2");
-    EXPECT_EQ(calls_now[before + 2], run + "2.5");
+    const fs::path c = dir / "scale_1" / "B112_r1";
+    EXPECT_EQ(slurp(calls).find("--restart"), std::string::npos) << slurp(calls);
+    EXPECT_NE(slurp(calls).find("gencase " + (c / "case.xml").string()), std::string::npos);
+    EXPECT_EQ(count_lines(calls), before + 8u * 3);  // every boulder case afresh: gencase, run, post
+
+    fs::remove(c / "floating_summary.csv");  // not done: it runs again, and is interrupted
+    interrupted_campaign("scale_1/B112_r1/");
+    surge::test::write_file(dir / "scale_1" / "breaking" / "breaking.json", "{\"xb\": 2.1, \"tb\": 1.0}\n");
+    before = count_lines(calls);
+    ASSERT_EQ(campaign().exit_code, 0);
+    EXPECT_EQ(slurp(calls).find("--restart"), std::string::npos) << slurp(calls);
+    EXPECT_EQ(count_lines(calls), before + 4u * 3);  // scale 1's four boulder cases afresh, placed from 2.1 m
+    EXPECT_EQ(row("B112", "1", "1")[3], "2.1");
 }
 
 // A run killed by a crash (SIGSEGV: 128 + 11) is a failure, not an interruption: afresh.
 TEST_F(Campaign, CrashedRunStartsAfresh) {
-    setenv("FAKE_SURGE_INTERRUPT", "scale_1/B112_r1/", 1);
-    setenv("FAKE_SURGE_INTERRUPT_STATUS", "139", 1);
-    EXPECT_EQ(campaign().exit_code, 1);
+    interrupted_campaign("scale_1/B112_r1/", "139");
     EXPECT_FALSE(fs::exists(dir / "scale_1" / "B112_r1" / "RESUME"));
-    unsetenv("FAKE_SURGE_INTERRUPT");
-    unsetenv("FAKE_SURGE_INTERRUPT_STATUS");
     const std::size_t before = count_lines(calls);
     ASSERT_EQ(campaign().exit_code, 0);
     EXPECT_EQ(count_lines(calls), before + 3);  // gencase, run, post
