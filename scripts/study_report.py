@@ -109,6 +109,8 @@ def read_results(folder):
     if not os.path.exists(path):
         raise InputError(f"{path}: missing (run `surge campaign` first)")
     table = read_table(path)
+    if not table.rows:
+        return []  # the campaign's tables before its first case is done: the header alone
     columns = {"boulder": table.strings("boulder"), "scale": table.numbers("scale"),
                "ratio": table.numbers("xb0_over_xb"), "xb0": table.numbers("xb0 [m]"),
                "d": table.numbers("displacement [m]"), "dS": table.numbers("displacement_over_S [m]"),
@@ -191,6 +193,8 @@ def read_breaking(folder):
     if not os.path.exists(path):
         raise InputError(f"{path}: missing (run `surge campaign` first)")
     table = read_table(path)
+    if not table.rows:
+        return {}
     return {s: {"xb": x, "tb": t, "wall": w} for s, x, t, w in
             zip(table.numbers("scale"), table.numbers("xb [m]"), table.numbers("tb [s]"),
                 table.numbers("wall_time [s]"))}
@@ -211,6 +215,9 @@ def scale_label(scale):
 
 
 def verdict(holds):
+    """True, False, or ("so far", bool): the verdict on the cases done of a part not finished."""
+    if isinstance(holds, tuple):
+        return ("**holds so far**" if holds[1] else "**does not hold**") + " (not every case done)"
     return "**holds**" if holds else "**does not hold**"
 
 
@@ -334,8 +341,10 @@ def check_breaking_similarity(breaking):
     return all(results), lines
 
 
-def check_convergence(rows, fine_rows):
-    lines, results = [], []
+def check_convergence(rows, fine_rows, expected):
+    """Case by case; expected: the number of cases of the subset. With some not done yet the
+    verdict is that of those done ("so far")."""
+    lines, results = [f"- {len(fine_rows)} of {expected} cases of the subset done"], []
     for f in sorted(fine_rows, key=lambda r: (r["boulder"], r["scale"], r["key"])):
         c = find(rows, f["boulder"], f["scale"], f["key"])
         if not c:
@@ -349,8 +358,8 @@ def check_convergence(rows, fine_rows):
         lines.append(f"- {f['boulder']} at {where(f['key'])}, scale {scale_label(f['scale'])}: "
                      f"{mm(c['d'])} mm here, {mm(f['d'])} mm at the finer dp: {text}")
     if not results:
-        return None, ["- no case done in both campaigns yet"]
-    return all(results), lines
+        return None, lines + ["- no case done in both campaigns yet"]
+    return (all(results) if len(fine_rows) == expected else ("so far", all(results))), lines
 
 
 # --- the figure ---------------------------------------------------------------------------
@@ -482,8 +491,11 @@ def page(study, study_path, out_path, rows, breaking, fine_rows, fine_breaking, 
         ("X_b / S within 2 % of scale 1", check_breaking_similarity(breaking)),
     ]
     if fine_rows is not None:
+        c = study["convergence"]
+        expected = (len(c["boulders"].split()) * len(c["positions"].split()) * len(c["scales"].split())
+                    if c else len(fine_rows))
         checks.append(("Convergence: the finer dp within 20 %",
-                       check_convergence(runs, [r for r in fine_rows if not r["twin_of"]])))
+                       check_convergence(runs, [r for r in fine_rows if not r["twin_of"]], expected)))
     elif study["convergence"]:
         checks.append(("Convergence: the finer dp within 20 %",
                        (None, ["- the convergence campaign (DIR/convergence) has no case done yet"])))
@@ -508,6 +520,17 @@ def page(study, study_path, out_path, rows, breaking, fine_rows, fine_breaking, 
     for r in sorted(runs, key=lambda r: (r["scale"], r["boulder"], r["key"])):
         p.append(f"| {r['run']} | {r['wall']:.0f} |")
     p.append("")
+    if fine_breaking or fine_rows:
+        fine_runs = [r for r in fine_rows or [] if not r["twin_of"]]
+        fine_total = sum(r["wall"] for r in fine_runs) + sum(b["wall"] for b in (fine_breaking or {}).values())
+        p += [f"The convergence campaign: {len(fine_breaking or {})} breaking case(s) and {len(fine_runs)} boulder "
+              f"runs, {fine_total / 3600:.2f} h of run wall time.", "",
+              "| case | wall time [s] |", "|---|---|"]
+        for s, b in sorted((fine_breaking or {}).items()):
+            p.append(f"| convergence/scale_{scale_label(s)}/breaking | {b['wall']:.0f} |")
+        for r in sorted(fine_runs, key=lambda r: (r["scale"], r["boulder"], r["key"])):
+            p.append(f"| convergence/{r['run']} | {r['wall']:.0f} |")
+        p.append("")
     return "\n".join(p)
 
 

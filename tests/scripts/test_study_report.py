@@ -153,6 +153,27 @@ class StudyReport(unittest.TestCase):
         self.assertIn("- B211 at X_B0/X_b = 1, scale 1: 20.0 mm here, 30.0 mm at the finer dp: -33.3 %  ← outside 20 %", page)
         self.assertIn("scale 1 X_b = 2.1300 m", page)
 
+    def test_convergence_not_finished(self):
+        """The subset of the study file (B111 at 1.0 and 1.05): one case done of two, then none."""
+        write(os.path.join(self.root, "study.xml"), STUDY.replace(
+            "</study>", '<convergence basecase="base.xml" boulders="B111" positions="1.0 1.05" scales="1"/>\n</study>'))
+        fine = os.path.join(self.root, "fine")
+        os.makedirs(fine)
+        breaking = "scale,xb [m],xb_over_S [m],tb [s],tb_over_sqrtS [s],wall_time [s]\n"
+        write(os.path.join(fine, "results.csv"), HEADER + row("B111", 1, 1.0, 0.090))
+        write(os.path.join(fine, "breaking.csv"), breaking + "1,2.13,2.13,2.28,2.28,4000\n")
+        page = self.report("--convergence", fine)
+        self.assertIn("### Convergence: the finer dp within 20 %: **holds so far** (not every case done)", page)
+        self.assertIn("- 1 of 2 cases of the subset done", page)
+        self.assertIn("| convergence/scale_1/breaking | 4000 |", page)
+        self.assertIn("| convergence/scale_1/B111_r1.0 | 600 |", page)
+        # The tables as the campaign writes them before its first case is done: headers only.
+        write(os.path.join(fine, "results.csv"), HEADER)
+        write(os.path.join(fine, "breaking.csv"), breaking)
+        page = self.report("--convergence", fine)
+        self.assertIn("### Convergence: the finer dp within 20 %: not measurable yet", page)
+        self.assertIn("- 0 of 2 cases of the subset done", page)
+
     def test_offsets_pair_by_position_not_by_ratio(self):
         # With offsets X_B0/X_b differs between the scales (X_b + 0.05 S against X_b S), so the
         # pairs are found by the run's position; boulders that did not move are not counted.
