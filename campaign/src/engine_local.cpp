@@ -13,6 +13,7 @@
 #include <iostream>
 #include <map>
 #include <sstream>
+#include <vector>
 
 namespace surge::campaign {
 namespace fs = std::filesystem;
@@ -30,19 +31,20 @@ std::size_t index_of(const StatusBoard& board, const std::string& id) {
 void run_local(const Study& s, const CampaignOptions& o, StatusBoard& board) {
     const int jobs = std::max(1, o.jobs);
     const int threads = local_threads(s, jobs);
-    std::cout << "campaign: local engine, " << jobs << " case(s) at once, " << threads << " thread(s) each ("
-              << available_cores() << " cores)" << std::endl;
+    std::cout << "campaign: local engine, " << jobs << " case(s) at once, " << threads << " thread(s) each, "
+              << local_threads(s, 1) << " for a case alone (" << available_cores() << " cores)" << std::endl;
     const fs::path self = self_exe();
     std::map<pid_t, std::size_t> running;
     auto& cases = board.cases();
     for (;;) {
-        // Start what is ready, in plan order (breaking cases come first).
-        for (std::size_t i = 0; i < cases.size() && static_cast<int>(running.size()) < jobs; ++i) {
+        // What is ready, in plan order (breaking cases come first): a boulder case after its
+        // breaking case(s); a width twin (a copy, milliseconds) after its original, so that
+        // its rows are in the tables as soon as the original's.
+        std::vector<std::size_t> ready;
+        for (std::size_t i = 0; i < cases.size(); ++i) {
             if (cases[i].state != CaseState::Pending) continue;
             const CaseSpec& c = cases[i].spec;
-            // A boulder case after its breaking case(s); a width twin (a copy, milliseconds)
-            // after its original, so that its rows are in the tables as soon as the original's.
-            bool ready = true, failed = false;
+            bool all_done = true, failed = false;
             for (const std::string& id : case_prerequisites(s, c)) {
                 const CaseStatus& b = cases[index_of(board, id)];
                 if (b.state == CaseState::Failed) {
@@ -52,15 +54,23 @@ void run_local(const Study& s, const CampaignOptions& o, StatusBoard& board) {
                     failed = true;
                     break;
                 }
-                ready = ready && (b.state == CaseState::Done || b.state == CaseState::Skipped);
+                all_done = all_done && (b.state == CaseState::Done || b.state == CaseState::Skipped);
             }
-            if (failed || !ready) continue;
+            if (!failed && all_done) ready.push_back(i);
+        }
+        for (std::size_t k = 0; k < ready.size() && static_cast<int>(running.size()) < jobs; ++k) {
+            const std::size_t i = ready[k];
+            const CaseSpec& c = cases[i].spec;
+            // A case alone (nothing running, nothing else ready: a breaking case the others
+            // wait for) gets every core; nothing can start beside it before it ends, and the
+            // results do not depend on the thread count.
+            const int t = running.empty() && ready.size() == 1 ? local_threads(s, 1) : threads;
             const fs::path dir = o.outdir / c.id;
             fs::create_directories(dir);
             std::error_code ec;
             for (const char* stale : {kLog, kRunning, kFailed}) fs::remove(dir / stale, ec);
             std::vector<std::string> args = case_command(o, c.id);
-            args.insert(args.end(), {"--threads", std::to_string(threads)});
+            args.insert(args.end(), {"--threads", std::to_string(t)});
             running[spawn_logged(self, args, board.log_of(i))] = i;
             board.set(i, CaseState::Running);
         }

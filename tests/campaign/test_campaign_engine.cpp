@@ -347,6 +347,26 @@ TEST_F(Campaign, JobsShareTheCores) {
     EXPECT_EQ(slurp(dir / "scale_1" / "B111_r1" / "case" / "run_args").rfind("--threads " + std::to_string(expected) + " ", 0), 0u);
 }
 
+// A case alone, nothing running beside it and nothing else ready (the convergence
+// campaign's breaking case, which its boulder cases wait for), gets every core; cases that
+// run side by side share them.
+TEST_F(Campaign, ACaseAloneGetsEveryCore) {
+    write_study("<positions ratios=\"0.95 1.0\"/>", "<run breaking_tmax=\"3\" boulder_tmax=\"2\"/>",
+                "<convergence basecase=\"" + surge::test::example("flume2d.xml").string() +
+                    "\" boulders=\"B112\" positions=\"0.95 1.0\" scales=\"1\"/>\n");
+    const auto r = campaign("--jobs 2");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const int cores = surge::campaign::available_cores(), shared = std::max(1, cores / 2);
+    auto threads_of = [&](const fs::path& c) { return slurp(c / "case" / "run_args").substr(0, slurp(c / "case" / "run_args").find(" --no-vtk")); };
+    EXPECT_EQ(threads_of(dir / "scale_1" / "breaking"), "--threads " + std::to_string(shared));
+    EXPECT_EQ(threads_of(dir / "scale_20" / "breaking"), "--threads " + std::to_string(shared));
+    EXPECT_EQ(threads_of(dir / "convergence" / "scale_1" / "breaking"), "--threads " + std::to_string(cores));
+    EXPECT_EQ(threads_of(dir / "convergence" / "scale_1" / "B112_r0.95"), "--threads " + std::to_string(shared));
+    EXPECT_EQ(threads_of(dir / "convergence" / "scale_1" / "B112_r1"), "--threads " + std::to_string(shared));
+    EXPECT_NE(r.output.find(std::to_string(shared) + " thread(s) each, " + std::to_string(cores) + " for a case alone"),
+              std::string::npos) << r.output;
+}
+
 TEST_F(Campaign, OffsetsAreScaled) {
     write_study("<positions offsets=\"0.1\"/>", "");
     ASSERT_EQ(campaign().exit_code, 0);
