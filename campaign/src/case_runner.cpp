@@ -98,13 +98,17 @@ std::vector<std::string> gencase_args(const Study& s, const CaseSpec& c, const f
     return a;
 }
 
-std::vector<std::string> run_args(const Study& s, const CaseSpec& c, const fs::path& dir, int threads) {
-    std::vector<std::string> a{"run", (dir / "case").string(), "--threads", std::to_string(threads), "--no-vtk"};
+// The tmax a case's first run is given (none: the case's own TimeMax).
+std::optional<double> first_run_tmax(const Study& s, const CaseSpec& c) {
     const double t = case_tmax(s, c);
-    if (t > 0) {
-        a.push_back("--tmax");
-        a.push_back(format_number(t));
-    }
+    return t > 0 ? std::optional<double>(t) : std::nullopt;
+}
+
+// `surge run` of the case to tmax (none: the case's TimeMax), afresh or on from its checkpoint.
+std::vector<std::string> run_args(const fs::path& dir, int threads, const std::optional<double>& tmax, bool restart) {
+    std::vector<std::string> a{"run", (dir / "case").string(), "--threads", std::to_string(threads), "--no-vtk"};
+    if (restart) a.push_back("--restart");
+    if (tmax) a.insert(a.end(), {"--tmax", format_number(*tmax)});
     return a;
 }
 
@@ -134,12 +138,6 @@ void step(const std::vector<std::string>& args) {
                          rc);
 }
 
-std::vector<std::string> restart_args(const fs::path& dir, int threads, const std::optional<double>& tmax) {
-    std::vector<std::string> a{"run", (dir / "case").string(), "--threads", std::to_string(threads), "--no-vtk", "--restart"};
-    if (tmax) a.insert(a.end(), {"--tmax", format_number(*tmax)});
-    return a;
-}
-
 // RESUME for a run of the case to tmax.
 NotedRun run_note(const Study& s, const CaseSpec& c, std::optional<double> tmax) {
     return NotedRun{case_fingerprint(s, c), s.settle_tmax, RunTarget{tmax}};
@@ -151,19 +149,18 @@ void make_and_run(const Study& s, const CaseSpec& c, const fs::path& dir, const 
     tinyxml2::XMLPrinter printer;  // what XMLDocument::SaveFile writes
     doc.Print(&printer);
     const std::string xml(printer.CStr(), static_cast<std::size_t>(printer.CStrSize() - 1));
-    const double t = case_tmax(s, c);
-    const NotedRun first = run_note(s, c, t > 0 ? std::optional<double>(t) : std::nullopt);
+    const NotedRun first = run_note(s, c, first_run_tmax(s, c));
     if (const auto target = interrupted_run(dir, first, xml)) {
         std::cout << "campaign: its last run was interrupted: on from " << (dir / "case" / "out" / "checkpoint.h5").string()
                   << std::endl;
-        step(restart_args(dir, threads, target->tmax));
+        step(run_args(dir, threads, target->tmax, true));
         return;
     }
     forget_run(dir);
     write_text_atomic(dir / "case.xml", xml);
     step(gencase_args(s, c, dir));
     note_run(dir, first);
-    step(run_args(s, c, dir, threads));
+    step(run_args(dir, threads, first.target.tmax, false));
 }
 
 // The run must have ended "finished" (an interrupted or blown-up run is no result).
@@ -321,7 +318,7 @@ void run_boulder(const Study& s, const fs::path& outdir, const CaseSpec& c, int 
         std::cout << "campaign: the boulder still moves (" << format_number(row.final_speed) << " m/s): on to t = "
                   << format_number(t) << " s" << std::endl;
         note_run(dir, run_note(s, c, t));
-        step(restart_args(dir, threads, t));
+        step(run_args(dir, threads, t, true));
         summary = finished_run(dir / "case");
         step(post_args(c, dir));
         row = read_floating_row(dir / "floating_summary.csv");
@@ -480,7 +477,7 @@ std::vector<std::string> describe_case(const Study& s, const fs::path& outdir, c
     }
     if (const auto noted = noted_run(dir))
         out.push_back("(" + (dir / kResume).string() + " is there: if case.xml and the inputs are as then, " +
-                      command_line(exe, restart_args(dir, threads, noted->target.tmax)) +
+                      command_line(exe, run_args(dir, threads, noted->target.tmax, true)) +
                       " goes on from its checkpoint instead of gencase and run)");
     if (c.kind == CaseSpec::Kind::Breaking) {
         out.push_back(c.scale == 1 ? "cp " + shell_quote(s.basecase.string()) + " " + shell_quote(base_xml(outdir, c).string())
@@ -495,7 +492,7 @@ std::vector<std::string> describe_case(const Study& s, const fs::path& outdir, c
                       ", X_b from " + (case_dir(outdir, placing_breaking(s, c)) / "breaking.json").string() + ")");
     }
     out.push_back(command_line(exe, gencase_args(s, c, dir)));
-    out.push_back(command_line(exe, run_args(s, c, dir, threads)));
+    out.push_back(command_line(exe, run_args(dir, threads, first_run_tmax(s, c), false)));
     out.push_back(command_line(exe, post_args(c, dir)));
     if (c.kind == CaseSpec::Kind::Boulder && s.settle_tmax > 0)
         out.push_back("(while the boulder still moves: run --restart, " + format_number(std::sqrt(c.scale)) +
