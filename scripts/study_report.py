@@ -341,10 +341,11 @@ def check_breaking_similarity(breaking):
     return all(results), lines
 
 
-def check_convergence(rows, fine_rows, expected):
-    """Case by case; expected: the number of cases of the subset. With some not done yet the
-    verdict is that of those done ("so far")."""
-    lines, results = [f"- {len(fine_rows)} of {expected} cases of the subset done"], []
+def check_convergence(rows, fine_rows, done, expected):
+    """Case by case over fine_rows (the runs, width twins left out); done and expected: the
+    cases of the subset done and planned, twins counted. With some not done yet the verdict
+    is that of those done ("so far")."""
+    lines, results = [f"- {done} of {expected} cases of the subset done"], []
     for f in sorted(fine_rows, key=lambda r: (r["boulder"], r["scale"], r["key"])):
         c = find(rows, f["boulder"], f["scale"], f["key"])
         if not c:
@@ -359,7 +360,7 @@ def check_convergence(rows, fine_rows, expected):
                      f"{mm(c['d'])} mm here, {mm(f['d'])} mm at the finer dp: {text}")
     if not results:
         return None, lines + ["- no case done in both campaigns yet"]
-    return (all(results) if len(fine_rows) == expected else ("so far", all(results))), lines
+    return (all(results) if done == expected else ("so far", all(results))), lines
 
 
 # --- the figure ---------------------------------------------------------------------------
@@ -490,12 +491,14 @@ def page(study, study_path, out_path, rows, breaking, fine_rows, fine_breaking, 
          check_froude(runs)),
         ("X_b / S within 2 % of scale 1", check_breaking_similarity(breaking)),
     ]
+    fine_runs = [r for r in fine_rows or [] if not r["twin_of"]]
+    fine_breaking = fine_breaking or {}
     if fine_rows is not None:
         c = study["convergence"]
         expected = (len(c["boulders"].split()) * len(c["positions"].split()) * len(c["scales"].split())
                     if c else len(fine_rows))
         checks.append(("Convergence: the finer dp within 20 %",
-                       check_convergence(runs, [r for r in fine_rows if not r["twin_of"]], expected)))
+                       check_convergence(runs, fine_runs, len(fine_rows), expected)))
     elif study["convergence"]:
         checks.append(("Convergence: the finer dp within 20 %",
                        (None, ["- the convergence campaign (DIR/convergence) has no case done yet"])))
@@ -520,13 +523,12 @@ def page(study, study_path, out_path, rows, breaking, fine_rows, fine_breaking, 
     for r in sorted(runs, key=lambda r: (r["scale"], r["boulder"], r["key"])):
         p.append(f"| {r['run']} | {r['wall']:.0f} |")
     p.append("")
-    if fine_breaking or fine_rows:
-        fine_runs = [r for r in fine_rows or [] if not r["twin_of"]]
-        fine_total = sum(r["wall"] for r in fine_runs) + sum(b["wall"] for b in (fine_breaking or {}).values())
-        p += [f"The convergence campaign: {len(fine_breaking or {})} breaking case(s) and {len(fine_runs)} boulder "
+    if fine_breaking or fine_runs:
+        fine_total = sum(r["wall"] for r in fine_runs) + sum(b["wall"] for b in fine_breaking.values())
+        p += [f"The convergence campaign: {len(fine_breaking)} breaking case(s) and {len(fine_runs)} boulder "
               f"runs, {fine_total / 3600:.2f} h of run wall time.", "",
               "| case | wall time [s] |", "|---|---|"]
-        for s, b in sorted((fine_breaking or {}).items()):
+        for s, b in sorted(fine_breaking.items()):
             p.append(f"| convergence/scale_{scale_label(s)}/breaking | {b['wall']:.0f} |")
         for r in sorted(fine_runs, key=lambda r: (r["scale"], r["boulder"], r["key"])):
             p.append(f"| convergence/{r['run']} | {r['wall']:.0f} |")

@@ -174,6 +174,20 @@ class StudyReport(unittest.TestCase):
         self.assertIn("### Convergence: the finer dp within 20 %: not measurable yet", page)
         self.assertIn("- 0 of 2 cases of the subset done", page)
 
+    def test_convergence_with_a_width_twin_is_finished_when_both_are_there(self):
+        """B121's row copies B111's run: it counts as a case done, not as a run compared."""
+        write(os.path.join(self.root, "study.xml"), STUDY.replace(
+            "</study>", '<convergence basecase="base.xml" boulders="B111 B121" positions="1.0" scales="1"/>\n</study>'))
+        fine = os.path.join(self.root, "fine")
+        os.makedirs(fine)
+        write(os.path.join(fine, "results.csv"),
+              HEADER + row("B111", 1, 1.0, 0.090) + row("B121", 1, 1.0, 0.090, run="scale_1/B111_r1"))
+        write(os.path.join(fine, "breaking.csv"),
+              "scale,xb [m],xb_over_S [m],tb [s],tb_over_sqrtS [s],wall_time [s]\n1,2.13,2.13,2.28,2.28,4000\n")
+        page = self.report("--convergence", fine)
+        self.assertIn("### Convergence: the finer dp within 20 %: **holds**\n", page)
+        self.assertIn("- 2 of 2 cases of the subset done", page)
+
     def test_offsets_pair_by_position_not_by_ratio(self):
         # With offsets X_B0/X_b differs between the scales (X_b + 0.05 S against X_b S), so the
         # pairs are found by the run's position; boulders that did not move are not counted.
