@@ -513,26 +513,25 @@ def page(study, study_path, out_path, rows, breaking, fine_rows, fine_breaking, 
             f"scale {scale_label(s)} X_b = {b['xb']:.4f} m" for s, b in sorted(fine_breaking.items())))
         p.append("")
 
-    total = sum(r["wall"] for r in runs) + sum(b["wall"] for b in breaking.values())
+    def wall_times(breaking, runs, prefix):
+        """The table of a campaign's run wall times; prefix: its folder in DIR."""
+        t = ["| case | wall time [s] |", "|---|---|"]
+        t += [f"| {prefix}scale_{scale_label(s)}/breaking | {b['wall']:.0f} |" for s, b in sorted(breaking.items())]
+        t += [f"| {prefix}{r['run']} | {r['wall']:.0f} |"
+              for r in sorted(runs, key=lambda r: (r["scale"], r["boulder"], r["key"]))]
+        return t + [""]
+
+    def hours(breaking, runs):
+        return (sum(r["wall"] for r in runs) + sum(b["wall"] for b in breaking.values())) / 3600
+
     p += ["## Cost", "", "Timings: the only part of this page that a rerun does not reproduce.", "",
-          f"- {len(breaking)} breaking cases and {len(runs)} boulder runs, {total / 3600:.2f} h of "
-          "run wall time in all (the threads of each run as the campaign gave them)", "",
-          "| case | wall time [s] |", "|---|---|"]
-    for s, b in sorted(breaking.items()):
-        p.append(f"| scale_{scale_label(s)}/breaking | {b['wall']:.0f} |")
-    for r in sorted(runs, key=lambda r: (r["scale"], r["boulder"], r["key"])):
-        p.append(f"| {r['run']} | {r['wall']:.0f} |")
-    p.append("")
+          f"- {len(breaking)} breaking cases and {len(runs)} boulder runs, {hours(breaking, runs):.2f} h of "
+          "run wall time in all (the threads of each run as the campaign gave them)", ""]
+    p += wall_times(breaking, runs, "")
     if fine_breaking or fine_runs:
-        fine_total = sum(r["wall"] for r in fine_runs) + sum(b["wall"] for b in fine_breaking.values())
         p += [f"The convergence campaign: {len(fine_breaking)} breaking case(s) and {len(fine_runs)} boulder "
-              f"runs, {fine_total / 3600:.2f} h of run wall time.", "",
-              "| case | wall time [s] |", "|---|---|"]
-        for s, b in sorted(fine_breaking.items()):
-            p.append(f"| convergence/scale_{scale_label(s)}/breaking | {b['wall']:.0f} |")
-        for r in sorted(fine_runs, key=lambda r: (r["scale"], r["boulder"], r["key"])):
-            p.append(f"| convergence/{r['run']} | {r['wall']:.0f} |")
-        p.append("")
+              f"runs, {hours(fine_breaking, fine_runs):.2f} h of run wall time.", ""]
+        p += wall_times(fine_breaking, fine_runs, "convergence/")
     return "\n".join(p)
 
 

@@ -140,13 +140,21 @@ class StudyReport(unittest.TestCase):
         self.assertEqual(first[:cost], second[:cost])
         self.assertNotEqual(first[cost:], second[cost:])
 
-    def test_convergence_case_by_case(self):
+    def fine_campaign(self, rows, breaking=(1, 2.13), subset=None):
+        """A convergence campaign's folder: results.csv with rows, breaking.csv with
+        (scale, X_b) or none; subset: the study file's <convergence> attributes."""
+        if subset:
+            write(os.path.join(self.root, "study.xml"), STUDY.replace(
+                "</study>", f'<convergence basecase="base.xml" {subset}/>\n</study>'))
         fine = os.path.join(self.root, "fine")
-        os.makedirs(fine)
-        write(os.path.join(fine, "results.csv"),
-              HEADER + row("B111", 1, 1.0, 0.090) + row("B211", 1, 1.0, 0.030))
-        write(os.path.join(fine, "breaking.csv"),
-              "scale,xb [m],xb_over_S [m],tb [s],tb_over_sqrtS [s],wall_time [s]\n1,2.13,2.13,2.28,2.28,4000\n")
+        os.makedirs(fine, exist_ok=True)
+        write(os.path.join(fine, "results.csv"), HEADER + "".join(rows))
+        write(os.path.join(fine, "breaking.csv"), "scale,xb [m],xb_over_S [m],tb [s],tb_over_sqrtS [s],wall_time [s]\n"
+              + (f"{breaking[0]},{breaking[1]},{breaking[1]},2.28,2.28,4000\n" if breaking else ""))
+        return fine
+
+    def test_convergence_case_by_case(self):
+        fine = self.fine_campaign([row("B111", 1, 1.0, 0.090), row("B211", 1, 1.0, 0.030)])
         page = self.report("--convergence", fine)
         self.assertIn("### Convergence: the finer dp within 20 %: **does not hold**", page)
         self.assertIn("- B111 at X_B0/X_b = 1, scale 1: 100.0 mm here, 90.0 mm at the finer dp: +11.1 %", page)
@@ -155,35 +163,23 @@ class StudyReport(unittest.TestCase):
 
     def test_convergence_not_finished(self):
         """The subset of the study file (B111 at 1.0 and 1.05): one case done of two, then none."""
-        write(os.path.join(self.root, "study.xml"), STUDY.replace(
-            "</study>", '<convergence basecase="base.xml" boulders="B111" positions="1.0 1.05" scales="1"/>\n</study>'))
-        fine = os.path.join(self.root, "fine")
-        os.makedirs(fine)
-        breaking = "scale,xb [m],xb_over_S [m],tb [s],tb_over_sqrtS [s],wall_time [s]\n"
-        write(os.path.join(fine, "results.csv"), HEADER + row("B111", 1, 1.0, 0.090))
-        write(os.path.join(fine, "breaking.csv"), breaking + "1,2.13,2.13,2.28,2.28,4000\n")
+        subset = 'boulders="B111" positions="1.0 1.05" scales="1"'
+        fine = self.fine_campaign([row("B111", 1, 1.0, 0.090)], subset=subset)
         page = self.report("--convergence", fine)
         self.assertIn("### Convergence: the finer dp within 20 %: **holds so far** (not every case done)", page)
         self.assertIn("- 1 of 2 cases of the subset done", page)
         self.assertIn("| convergence/scale_1/breaking | 4000 |", page)
         self.assertIn("| convergence/scale_1/B111_r1.0 | 600 |", page)
         # The tables as the campaign writes them before its first case is done: headers only.
-        write(os.path.join(fine, "results.csv"), HEADER)
-        write(os.path.join(fine, "breaking.csv"), breaking)
+        fine = self.fine_campaign([], breaking=None)
         page = self.report("--convergence", fine)
         self.assertIn("### Convergence: the finer dp within 20 %: not measurable yet", page)
         self.assertIn("- 0 of 2 cases of the subset done", page)
 
     def test_convergence_with_a_width_twin_is_finished_when_both_are_there(self):
         """B121's row copies B111's run: it counts as a case done, not as a run compared."""
-        write(os.path.join(self.root, "study.xml"), STUDY.replace(
-            "</study>", '<convergence basecase="base.xml" boulders="B111 B121" positions="1.0" scales="1"/>\n</study>'))
-        fine = os.path.join(self.root, "fine")
-        os.makedirs(fine)
-        write(os.path.join(fine, "results.csv"),
-              HEADER + row("B111", 1, 1.0, 0.090) + row("B121", 1, 1.0, 0.090, run="scale_1/B111_r1"))
-        write(os.path.join(fine, "breaking.csv"),
-              "scale,xb [m],xb_over_S [m],tb [s],tb_over_sqrtS [s],wall_time [s]\n1,2.13,2.13,2.28,2.28,4000\n")
+        fine = self.fine_campaign([row("B111", 1, 1.0, 0.090), row("B121", 1, 1.0, 0.090, run="scale_1/B111_r1")],
+                                  subset='boulders="B111 B121" positions="1.0" scales="1"')
         page = self.report("--convergence", fine)
         self.assertIn("### Convergence: the finer dp within 20 %: **holds**\n", page)
         self.assertIn("- 2 of 2 cases of the subset done", page)
